@@ -1,1 +1,2 @@
 add_subdirectory(micro)
+add_subdirectory(harness/report)

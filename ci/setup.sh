@@ -11,6 +11,8 @@ packages=(
   libbenchmark-dev libbenchmark-tools libgtest-dev libgmock-dev
   libglm-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev
   assimp-testmodels
+  # glint report: Chart.js (copied into each report with its licence); its browser test
+  libjs-chart.js chromium nodejs
 )
 
 missing=()

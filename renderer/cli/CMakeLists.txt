@@ -5,3 +5,5 @@ target_link_libraries(glint_cli_commands PUBLIC glint_pipeline glint_reference g
 
 add_executable(glint main.cpp)
 target_link_libraries(glint PRIVATE glint_cli_commands glint_warnings)
+target_sources(glint_cli_commands PRIVATE report_command.cpp)
+target_link_libraries(glint_cli_commands PRIVATE glint_report)

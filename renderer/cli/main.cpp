@@ -4,6 +4,7 @@
 #include "cli/blue_noise_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/report_command.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     glint::cli::registerReferenceCommand(app);
     glint::cli::registerBlueNoiseCommand(app);
     glint::cli::registerMaterialCommand(app);
+    glint::cli::registerReportCommand(app);
     const auto named = [&](CLI::App* command) {
         return argc > 1 && command->get_name() == argv[1];
     };

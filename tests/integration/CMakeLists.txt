@@ -6,3 +6,4 @@ target_compile_definitions(cli_tests PRIVATE GLINT_EXECUTABLE="$<TARGET_FILE:gli
 target_link_libraries(cli_tests PRIVATE glint_image GTest::gtest_main glint_warnings)
 add_dependencies(cli_tests glint)
 gtest_discover_tests(cli_tests PROPERTIES LABELS gpu DISCOVERY_MODE PRE_TEST)
+include(report_test.cmake)
