@@ -38,6 +38,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Shaders.cmake)

@@ -1,2 +1,3 @@
 add_subdirectory(micro)
+add_subdirectory(harness)
 add_subdirectory(harness/report)

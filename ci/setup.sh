@@ -13,6 +13,8 @@ packages=(
   assimp-testmodels
   # glint report: Chart.js (copied into each report with its licence); its browser test
   libjs-chart.js chromium nodejs
+  # Google Benchmark's compare.py (libbenchmark-tools) runs its U test with SciPy
+  python3-scipy
 )
 
 missing=()

@@ -7,3 +7,7 @@ add_executable(glint main.cpp)
 target_link_libraries(glint PRIVATE glint_cli_commands glint_warnings)
 target_sources(glint_cli_commands PRIVATE report_command.cpp)
 target_link_libraries(glint_cli_commands PRIVATE glint_report)
+# The benchmark harness's subcommands (bench/harness).
+target_sources(glint_cli_commands PRIVATE sweep_command.cpp merge_command.cpp record_command.cpp
+               history_command.cpp baseline_command.cpp gate_command.cpp)
+target_link_libraries(glint_cli_commands PRIVATE glint_harness)

@@ -4,6 +4,7 @@
 #include "cli/blue_noise_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/harness_commands.hpp"
 #include "cli/report_command.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -31,6 +32,12 @@ int main(int argc, char** argv) {
     glint::cli::registerReferenceCommand(app);
     glint::cli::registerBlueNoiseCommand(app);
     glint::cli::registerMaterialCommand(app);
+    glint::cli::registerSweepCommand(app);
+    glint::cli::registerMergeCommand(app);
+    glint::cli::registerRecordCommand(app);
+    glint::cli::registerHistoryCommand(app);
+    glint::cli::registerBaselineCommand(app);
+    glint::cli::registerGateCommand(app);
     glint::cli::registerReportCommand(app);
     const auto named = [&](CLI::App* command) {
         return argc > 1 && command->get_name() == argv[1];

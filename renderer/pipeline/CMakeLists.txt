@@ -9,3 +9,6 @@ target_link_libraries(glint_gpu_scene PUBLIC glint_accel glint_scene_data glint_
 add_library(glint_pipeline STATIC frame_loop.cpp pass_registry.cpp timings_report.cpp)
 target_link_libraries(glint_pipeline PUBLIC glint_passes glint_gpu_scene glint_gpu glint_image
                       glint_pipeline_settings PRIVATE glint_warnings)
+# Test hooks that validate the regression gate (GLINT_INJECT_WORK, GLINT_INJECT_BIAS).
+target_sources(glint_pipeline PRIVATE injection.cpp)
+glint_add_shaders(glint_pipeline injection_spin.comp)

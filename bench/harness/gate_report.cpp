@@ -1,0 +1,172 @@
+#include "harness/gate_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace glint::harness {
+
+using nlohmann::json;
+
+namespace {
+
+std::string format(const char* pattern, double value) {
+    if (!std::isfinite(value))
+        return "-";
+    char text[64];
+    std::snprintf(text, sizeof text, pattern, value);
+    return text;
+}
+
+std::string change(const Comparison& c) {
+    if (c.kind == "time")
+        return format("%+.1f%%", 100.0 * (c.ratio - 1.0)) + " [" +
+               format("%+.1f", 100.0 * (c.low - 1.0)) + ", " +
+               format("%+.1f", 100.0 * (c.high - 1.0)) + "]";
+    if (c.kind == "count")
+        return format("%+.2f%%", 100.0 * (c.ratio - 1.0));
+    if (c.kind == "quality")
+        return format("%+.5f", c.head - c.base);
+    return "";
+}
+
+std::string values(const Comparison& c) {
+    if (c.kind == "time")
+        return format("%.3f", c.base) + " -> " + format("%.3f", c.head) + " ms";
+    if (c.kind == "count" || c.kind == "quality")
+        return format("%.6g", c.base) + " -> " + format("%.6g", c.head);
+    return "";
+}
+
+std::string xmlEscape(const std::string& text) {
+    std::string out;
+    for (char ch : text) {
+        switch (ch) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += ch;
+        }
+    }
+    return out;
+}
+
+std::string summaryLine(const GateReport& report) {
+    return std::string(toString(report.overall())) + ": " +
+           std::to_string(report.count(Verdict::Regression)) + " regression(s), " +
+           std::to_string(report.count(Verdict::Unknown)) + " unknown, " +
+           std::to_string(report.count(Verdict::Pass)) + " pass";
+}
+
+} // namespace
+
+std::string gateTable(const GateReport& report, bool onlyInteresting) {
+    std::ostringstream out;
+    char line[512];
+    std::snprintf(line, sizeof line, "%-10s %-44s %-8s %-22s %-28s %-24s %s\n", "verdict",
+                  "configuration", "kind", "metric", "change [interval]", "base -> head", "note");
+    out << line;
+    for (const Comparison& c : report.comparisons) {
+        if (onlyInteresting && c.verdict == Verdict::Pass)
+            continue;
+        std::snprintf(line, sizeof line, "%-10s %-44s %-8s %-22s %-28s %-24s %s\n",
+                      toString(c.verdict), c.config.c_str(), c.kind.c_str(), c.metric.c_str(),
+                      change(c).c_str(), values(c).c_str(), c.note.c_str());
+        out << line;
+    }
+    out << summaryLine(report) << "\n";
+    return out.str();
+}
+
+json gateJson(const GateReport& report) {
+    json comparisons = json::array();
+    const auto number = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+    for (const Comparison& c : report.comparisons)
+        comparisons.push_back({{"config", c.config},
+                               {"kind", c.kind},
+                               {"metric", c.metric},
+                               {"verdict", toString(c.verdict)},
+                               {"base", number(c.base)},
+                               {"head", number(c.head)},
+                               {"ratio", number(c.ratio)},
+                               {"interval", {number(c.low), number(c.high)}},
+                               {"p_value", number(c.pValue)},
+                               {"threshold", c.threshold},
+                               {"base_samples", c.baseSamples},
+                               {"head_samples", c.headSamples},
+                               {"note", c.note}});
+    return {{"format", "glint-gate-1"},
+            {"verdict", toString(report.overall())},
+            {"base", {{"name", report.baseName}, {"provenance", toJson(report.baseProvenance)}}},
+            {"head", {{"name", report.headName}, {"provenance", toJson(report.headProvenance)}}},
+            {"counts",
+             {{"pass", report.count(Verdict::Pass)},
+              {"regression", report.count(Verdict::Regression)},
+              {"unknown", report.count(Verdict::Unknown)}}},
+            {"comparisons", comparisons}};
+}
+
+std::string gateJUnit(const GateReport& report) {
+    std::ostringstream out;
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        << "<testsuites name=\"glint gate\" tests=\"" << report.comparisons.size()
+        << "\" failures=\"" << report.count(Verdict::Regression) << "\" skipped=\""
+        << report.count(Verdict::Unknown) << "\">\n"
+        << "  <testsuite name=\"glint gate\" tests=\"" << report.comparisons.size()
+        << "\" failures=\"" << report.count(Verdict::Regression) << "\" skipped=\""
+        << report.count(Verdict::Unknown) << "\">\n";
+    for (const Comparison& c : report.comparisons) {
+        out << "    <testcase classname=\"" << xmlEscape(c.config) << "\" name=\""
+            << xmlEscape(c.kind + ":" + c.metric) << "\">";
+        const std::string detail = xmlEscape(change(c) + " " + values(c) + " " + c.note);
+        if (c.verdict == Verdict::Regression)
+            out << "<failure message=\"" << detail << "\"/>";
+        else if (c.verdict == Verdict::Unknown)
+            out << "<skipped message=\"" << detail << "\"/>";
+        out << "</testcase>\n";
+    }
+    out << "  </testsuite>\n</testsuites>\n";
+    return out.str();
+}
+
+std::string gateMarkdown(const GateReport& report) {
+    std::ostringstream out;
+    const Verdict overall = report.overall();
+    const char* icon = overall == Verdict::Pass         ? ":white_check_mark:"
+                       : overall == Verdict::Regression ? ":x:"
+                                                        : ":grey_question:";
+    out << "### glint perf gate " << icon << " " << summaryLine(report) << "\n\n"
+        << "Base `" << report.baseProvenance.commit.substr(0, 12)
+        << (report.baseProvenance.dirty ? "+dirty" : "") << "`, head `"
+        << report.headProvenance.commit.substr(0, 12)
+        << (report.headProvenance.dirty ? "+dirty" : "") << "` on " << report.headProvenance.device
+        << " (" << report.headProvenance.deviceClass << ").\n\n";
+    int shown = 0;
+    for (const Comparison& c : report.comparisons) {
+        if (c.verdict == Verdict::Pass)
+            continue;
+        if (shown++ == 0)
+            out << "| verdict | configuration | metric | change [interval] | base -> head | note "
+                   "|\n|---|---|---|---|---|---|\n";
+        out << "| " << toString(c.verdict) << " | `" << c.config << "` | " << c.kind << ":"
+            << c.metric << " | " << change(c) << " | " << values(c) << " | " << c.note << " |\n";
+    }
+    if (shown == 0)
+        out << "Every comparison passed.\n";
+    out << "\n<details><summary>All " << report.comparisons.size()
+        << " comparisons</summary>\n\n```\n"
+        << gateTable(report) << "```\n</details>\n";
+    return out.str();
+}
+
+} // namespace glint::harness

@@ -1,0 +1,61 @@
+#include "harness/scoring.hpp"
+
+#include "core/hash.hpp"
+#include "image/colormap.hpp"
+#include "image/compare.hpp"
+#include "image/image_io.hpp"
+
+#include <cmath>
+
+namespace glint::harness {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json finiteOrNull(double value) {
+    return std::isfinite(value) ? json(value) : json();
+}
+
+} // namespace
+
+json valueCounts(const image::Image& image) {
+    const image::ValueScan scan = image::scanValues(image);
+    return {{"nan", scan.nan.pixels}, {"inf", scan.inf.pixels}, {"negative", scan.negative.pixels}};
+}
+
+json scoreAgainstReference(const image::Image& test, const image::Image& reference,
+                           const fs::path& dir) {
+    const image::Comparison hdr = image::compareImages(
+        reference, test,
+        {.range = image::DynamicRange::Hdr, .referenceName = "reference", .testName = "image"});
+    json metrics = valueCounts(test);
+    metrics["flip_hdr"] = finiteOrNull(hdr.flip.mean);
+    metrics["relmse"] = finiteOrNull(hdr.relmse);
+    metrics["psnr"] = finiteOrNull(hdr.psnr);
+    metrics["ssim"] = finiteOrNull(hdr.ssim);
+    metrics["welch_reject"] = hdr.welch ? json(hdr.welch->rejectFraction()) : json();
+
+    image::writePreviewPng(reference, dir / "reference.png");
+    const image::Image testLdr = image::readImage(dir / "preview.png");
+    const image::Image referenceLdr = image::readImage(dir / "reference.png");
+    const image::Comparison ldr = image::compareImages(
+        referenceLdr, testLdr,
+        {.range = image::DynamicRange::Ldr, .referenceName = "reference", .testName = "preview"});
+    metrics["flip"] = finiteOrNull(ldr.flip.mean);
+    image::writeDisplayPng(image::magmaHeatmap(ldr.flip.values, ldr.flip.width, ldr.flip.height),
+                           dir / "flip.png");
+    return metrics;
+}
+
+std::string imageHash(const image::Image& image) {
+    ContentHasher hasher;
+    hasher.add(static_cast<std::int32_t>(image.width)).add(static_cast<std::int32_t>(image.height));
+    for (const std::string& channel : image.channels)
+        hasher.add(std::string_view(channel));
+    hasher.add(std::span<const float>(image.pixels));
+    return hashHex(hasher.value());
+}
+
+} // namespace glint::harness

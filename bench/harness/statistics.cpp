@@ -1,0 +1,155 @@
+#include "harness/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace glint::harness {
+
+double median(std::vector<double> values) {
+    if (values.empty())
+        return std::nan("");
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double medianAbsoluteDeviation(const std::vector<double>& values) {
+    const double m = median(values);
+    std::vector<double> deviations;
+    for (double v : values)
+        deviations.push_back(std::abs(v - m));
+    return median(deviations);
+}
+
+double quantile(std::vector<double> values, double q) {
+    if (values.empty())
+        return std::nan("");
+    std::sort(values.begin(), values.end());
+    const double position = std::clamp(q, 0.0, 1.0) * double(values.size() - 1);
+    const auto below = static_cast<std::size_t>(std::floor(position));
+    const std::size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (position - double(below)) * (values[above] - values[below]);
+}
+
+namespace {
+
+// Number of arrangements of m and n items with U = u, for every u: the exact null distribution.
+std::vector<double> exactUCounts(int m, int n) {
+    // counts[i][j][u] via the recurrence f(m,n,u) = f(m-1,n,u-n) + f(m,n-1,u).
+    const int maxU = m * n;
+    std::vector<std::vector<std::vector<double>>> f(
+        m + 1, std::vector<std::vector<double>>(n + 1, std::vector<double>(maxU + 1, 0.0)));
+    for (int i = 0; i <= m; ++i)
+        for (int j = 0; j <= n; ++j) {
+            if (i == 0 || j == 0) {
+                f[i][j][0] = 1.0;
+                continue;
+            }
+            for (int u = 0; u <= i * j; ++u)
+                f[i][j][u] = (u >= j ? f[i - 1][j][u - j] : 0.0) + f[i][j - 1][u];
+        }
+    return f[m][n];
+}
+
+} // namespace
+
+MannWhitney mannWhitneyU(const std::vector<double>& a, const std::vector<double>& b) {
+    MannWhitney result;
+    const std::size_t m = a.size(), n = b.size();
+    if (m == 0 || n == 0)
+        return result;
+    // Midranks of the pooled sample.
+    std::vector<std::pair<double, int>> pooled;
+    for (double v : a)
+        pooled.emplace_back(v, 0);
+    for (double v : b)
+        pooled.emplace_back(v, 1);
+    std::sort(pooled.begin(), pooled.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    const std::size_t total = pooled.size();
+    double rankSumA = 0.0;
+    double tieTerm = 0.0; // sum of t^3 - t over tie groups
+    bool ties = false;
+    for (std::size_t i = 0; i < total;) {
+        std::size_t j = i;
+        while (j + 1 < total && pooled[j + 1].first == pooled[i].first)
+            ++j;
+        const double rank = 0.5 * double(i + j) + 1.0;
+        const double t = double(j - i + 1);
+        if (t > 1) {
+            ties = true;
+            tieTerm += t * t * t - t;
+        }
+        for (std::size_t k = i; k <= j; ++k)
+            if (pooled[k].second == 0)
+                rankSumA += rank;
+        i = j + 1;
+    }
+    const double mm = double(m), nn = double(n);
+    result.u = rankSumA - mm * (mm + 1.0) / 2.0;
+    const double meanU = mm * nn / 2.0;
+
+    if (!ties && m <= 20 && n <= 20) {
+        const std::vector<double> counts = exactUCounts(static_cast<int>(m), static_cast<int>(n));
+        const double all = std::accumulate(counts.begin(), counts.end(), 0.0);
+        // Two-sided: twice the smaller tail, capped at 1.
+        const int u = static_cast<int>(std::lround(result.u));
+        double lower = 0.0, upper = 0.0;
+        for (int k = 0; k <= u; ++k)
+            lower += counts[k];
+        for (int k = u; k < static_cast<int>(counts.size()); ++k)
+            upper += counts[k];
+        result.pValue = std::min(1.0, 2.0 * std::min(lower, upper) / all);
+        result.exact = true;
+        return result;
+    }
+    const double variance =
+        mm * nn / 12.0 * ((mm + nn + 1.0) - tieTerm / ((mm + nn) * (mm + nn - 1.0)));
+    if (variance <= 0.0)
+        return result; // every value equal: no evidence of a difference
+    const double z = (std::abs(result.u - meanU) - 0.5) / std::sqrt(variance);
+    result.pValue = std::min(1.0, std::erfc(std::max(z, 0.0) / std::sqrt(2.0)));
+    return result;
+}
+
+RatioInterval bootstrapMedianRatio(const std::vector<double>& base, const std::vector<double>& head,
+                                   double confidence, int resamples, std::uint64_t seed) {
+    RatioInterval interval;
+    if (base.empty() || head.empty())
+        return {std::nan(""), std::nan(""), std::nan("")};
+    interval.ratio = median(head) / median(base);
+    std::uint64_t state = seed;
+    const auto next = [&state]() { // SplitMix64: small, fast, the same everywhere
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    const auto resampledMedian = [&](const std::vector<double>& sample,
+                                     std::vector<double>& scratch) {
+        scratch.resize(sample.size());
+        for (double& v : scratch)
+            v = sample[next() % sample.size()];
+        std::nth_element(scratch.begin(), scratch.begin() + scratch.size() / 2, scratch.end());
+        const double upper = scratch[scratch.size() / 2];
+        if (scratch.size() % 2)
+            return upper;
+        const double lower =
+            *std::max_element(scratch.begin(), scratch.begin() + scratch.size() / 2);
+        return 0.5 * (lower + upper);
+    };
+    std::vector<double> ratios, scratchA, scratchB;
+    ratios.reserve(resamples);
+    for (int i = 0; i < resamples; ++i) {
+        const double b = resampledMedian(base, scratchA);
+        const double h = resampledMedian(head, scratchB);
+        ratios.push_back(h / b);
+    }
+    const double tail = 0.5 * (1.0 - confidence);
+    interval.low = quantile(ratios, tail);
+    interval.high = quantile(ratios, 1.0 - tail);
+    return interval;
+}
+
+} // namespace glint::harness
