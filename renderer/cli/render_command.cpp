@@ -56,10 +56,6 @@ void run(const RenderOptions& options) {
     std::optional<scene::Scene> scene;
     if (!options.scene.empty())
         scene = scene::loadScene(options.scene);
-    if (scene && options.mode == RenderMode::Hybrid)
-        throw InputError("render: the hybrid passes for scenes are not built yet; use "
-                         "--mode pathtrace with --scene (hybrid without --scene renders the "
-                         "test frame)");
 
     gpu::Context context(options.gpu.contextOptions());
     checkResolution(options, context);
@@ -80,8 +76,13 @@ void run(const RenderOptions& options) {
     }
 
     image::writeExr(hdr, options.out);
-    if (!options.preview.empty())
-        image::writePreviewPng(hdr, options.preview);
+    // The preview is the tonemap pass's display image when it ran, else the same display
+    // transform applied on the CPU.
+    if (const auto display = loop.readTarget("tonemap.display");
+        display && !options.preview.empty())
+        image::writeDisplayPng(display->withChannels({"R", "G", "B"}), options.preview);
+    else if (!options.preview.empty())
+        image::writePreviewPng(hdr, options.preview, settings.getFloat("tonemap.exposure"));
     if (!options.timings.empty())
         writeTextAtomically(
             options.timings,

@@ -108,8 +108,15 @@ ImageState colorAttachment() {
     return {L::eColorAttachmentOptimal, S::eColorAttachmentOutput,
             A::eColorAttachmentWrite | A::eColorAttachmentRead};
 }
+ImageState depthAttachment() {
+    return {L::eDepthAttachmentOptimal, S::eEarlyFragmentTests | S::eLateFragmentTests,
+            A::eDepthStencilAttachmentWrite | A::eDepthStencilAttachmentRead};
+}
 ImageState transferSource() {
     return {L::eTransferSrcOptimal, S::eCopy, A::eTransferRead};
+}
+ImageState transferDestination() {
+    return {L::eTransferDstOptimal, S::eCopy, A::eTransferWrite};
 }
 } // namespace states
 

@@ -77,7 +77,9 @@ private:
 namespace states {
 ImageState computeWrite();
 ImageState colorAttachment();
+ImageState depthAttachment();
 ImageState transferSource();
+ImageState transferDestination();
 } // namespace states
 
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits.

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -42,6 +43,21 @@ struct Image {
             if (channels[i] == name)
                 return static_cast<int>(i);
         return std::nullopt;
+    }
+
+    // A copy with only the named channels, in that order (attributes kept); throws
+    // std::out_of_range naming a missing channel.
+    Image withChannels(const std::vector<std::string>& names) const {
+        Image out(width, height, names);
+        out.attributes = attributes;
+        for (std::size_t c = 0; c < names.size(); ++c) {
+            const std::optional<int> source = findChannel(names[c]);
+            if (!source)
+                throw std::out_of_range("image has no channel '" + names[c] + "'");
+            for (std::size_t p = 0; p < pixelCount(); ++p)
+                out.pixels[p * names.size() + c] = pixels[p * channels.size() + *source];
+        }
+        return out;
     }
 };
 

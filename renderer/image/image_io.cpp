@@ -2,7 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "shading/color.glsl"
+#include "shading/tonemap.glsl"
 
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
@@ -120,11 +120,14 @@ void writePreviewPng(const Image& image, const fs::path& path, float exposure) {
     Image display(image.width, image.height, {"R", "G", "B"});
     const int source[3] = {*r, *g, *b};
     for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < 3; ++c) {
-                const float linear = exposure * image.at(x, y, source[c]);
-                display.at(x, y, c) = shading::srgbEncode(std::clamp(linear, 0.0f, 1.0f));
-            }
+        for (int x = 0; x < image.width; ++x) {
+            glm::vec3 pixel;
+            for (int c = 0; c < 3; ++c)
+                pixel[c] = image.at(x, y, source[c]);
+            const glm::vec3 encoded = shading::tonemapToDisplay(pixel, exposure);
+            for (int c = 0; c < 3; ++c)
+                display.at(x, y, c) = encoded[c];
+        }
     writeDisplayPng(display, path);
 }
 

@@ -22,9 +22,9 @@ Image readImage(const std::filesystem::path& path);
 void writeExr(const Image& image, const std::filesystem::path& path,
               ExrPixelType pixelType = ExrPixelType::Float);
 
-// Writes an 8-bit sRGB PNG preview of a linear HDR image from its R, G, B channels using the
-// preview tone curve: v = clamp(exposure * x, 0, 1), then the sRGB transfer function.
-void writePreviewPng(const Image& image, const std::filesystem::path& path, float exposure = 1.0f);
+// Writes an 8-bit sRGB PNG preview of a linear HDR image from its R, G, B channels with the
+// display transform of the tonemap pass (shading/tonemap.glsl); `exposure` in stops.
+void writePreviewPng(const Image& image, const std::filesystem::path& path, float exposure = 0.0f);
 
 // Writes an image whose values are already display-encoded in [0,1] (heat maps) as 8-bit PNG.
 void writeDisplayPng(const Image& image, const std::filesystem::path& path);

@@ -6,6 +6,7 @@
 #include "pipeline/gpu_scene.hpp"
 #include "pipeline/pass.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace glint {
@@ -33,15 +34,24 @@ public:
     // The linear HDR image (channels R, G, B, plus any the passes add) of the last frame.
     image::Image readHdrImage();
 
+    // A pass's render target after the last frame as RGBA floats (8-bit targets in [0, 1]),
+    // or nothing when no pass created it (the display image is "tonemap.display").
+    std::optional<image::Image> readTarget(const std::string& name);
+
     std::vector<std::string> passNames() const;
 
 private:
+    void beginFrame(vk::CommandBuffer cmd, std::uint64_t frame);
+    image::Image readTexture(gpu::Texture& texture);
+
     gpu::Context& gpu_;
     const Settings& settings_;
     std::unique_ptr<GpuScene> scene_;
     FrameResources resources_;
     std::vector<std::pair<std::string, std::unique_ptr<Pass>>> passes_;
     std::uint64_t nextFrame_ = 0;
+    bool jitter_;  // sub-pixel raster jitter for TAA
+    bool animate_; // the camera follows the scene's path
 };
 
 } // namespace glint

@@ -1,5 +1,7 @@
 #include "pipeline/gpu_scene.hpp"
 
+#include <limits>
+
 namespace glint {
 
 namespace {
@@ -22,6 +24,15 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
     const accel::GpuBvh bvh = accel::buildBvh(triangles);
     bvhStats_ = bvh.stats;
     const shading::SceneData data = shading::buildSceneData(scene, triangles);
+    triangleCount_ = static_cast<std::uint32_t>(data.triangles.size());
+    lights_ = data.lights;
+    boundsMin_ = glm::vec3(std::numeric_limits<float>::max());
+    boundsMax_ = -boundsMin_;
+    for (const shading::TriangleData& t : data.triangles)
+        for (const glm::vec4& p : {t.position0, t.position1, t.position2}) {
+            boundsMin_ = glm::min(boundsMin_, glm::vec3(p));
+            boundsMax_ = glm::max(boundsMax_, glm::vec3(p));
+        }
     // Order = binding order in gpu_scene_bindings.glsl.
     buffers_.push_back(upload(gpu, bvh.nodes));
     buffers_.push_back(upload(gpu, bvh.vertices));

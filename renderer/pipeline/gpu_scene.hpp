@@ -22,10 +22,18 @@ public:
 
     const scene::Scene& scene() const { return scene_; }
     const accel::BvhStats& bvhStats() const { return bvhStats_; }
+    std::uint32_t triangleCount() const { return triangleCount_; }
+    const shading::SceneLights& lights() const { return lights_; }
+    // World-space bounds of every triangle.
+    glm::vec3 boundsMin() const { return boundsMin_; }
+    glm::vec3 boundsMax() const { return boundsMax_; }
 
 private:
     const scene::Scene& scene_;
     accel::BvhStats bvhStats_;
+    std::uint32_t triangleCount_ = 0;
+    shading::SceneLights lights_{};
+    glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
     std::vector<gpu::Buffer> buffers_;
 };
 

@@ -2,12 +2,16 @@
 // What a pass sees while recording a frame. Passes never write timestamps: the frame loop opens
 // the pass's scope; a pass may open named sub-scopes for its stages through `subScope`.
 
+#include "gpu/pipelines.hpp"
 #include "gpu/profiler.hpp"
 #include "gpu/resources.hpp"
 #include "image/image.hpp"
 #include "pipeline/settings.hpp"
+#include "scene/scene.hpp"
+#include "shading/camera.glsl"
 
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -30,7 +34,26 @@ struct FrameResources {
     vk::Extent2D extent;
     gpu::Texture hdrColor;           // linear HDR radiance, RGBA32F: what --out writes
     const GpuScene* scene = nullptr; // null when rendering without a scene
-    CameraView camera;
+    CameraView camera;               // this frame's camera
+    CameraView previousCamera;       // the previous frame's, for motion vectors and reprojection
+    glm::vec2 jitter{0.0f};          // sub-pixel offset of this frame's raster, pixels (TAA)
+    // Textures a pass produces for later passes, by name ("gbuffer.surface"). A pass creates its
+    // outputs when it is created; a consumer looks them up while recording and treats a missing
+    // one as "that pass is off".
+    std::map<std::string, std::unique_ptr<gpu::Texture>> targets;
+    // shading::FrameConstants of the frame being recorded (cameras, jitter, frame index).
+    std::unique_ptr<gpu::Buffer> frameConstants;
+
+    gpu::Texture& createTarget(gpu::Context& gpu, const std::string& name, vk::Format format,
+                               vk::ImageUsageFlags usage = vk::ImageUsageFlagBits::eStorage);
+    gpu::Texture* target(const std::string& name) const;
+    gpu::Texture& requireTarget(const std::string& name) const; // throws when absent
+
+    // Hybrid passes bind the scene at 0..10 and the frame constants at 11
+    // (pipeline/frame_bindings.glsl); their own bindings follow from kFirstPassBinding.
+    static constexpr std::uint32_t kFirstPassBinding = 12;
+    static std::vector<vk::DescriptorType> frameBindingTypes();
+    void bindFrame(gpu::DescriptorWrites& writes) const;
 };
 
 struct PassContext {
@@ -42,7 +65,16 @@ struct PassContext {
     gpu::GpuProfiler& profiler;
 
     gpu::GpuProfiler::Scope subScope(const std::string& name) { return {profiler, cmd, name}; }
+
+    // The frame bindings, then `images` from kFirstPassBinding on, each made ready for compute
+    // access (storage images in the general layout).
+    gpu::DescriptorWrites frameWrites(std::initializer_list<gpu::Texture*> images);
 };
+
+// The interface of a hybrid compute pass: the frame bindings, then `storageImages` images.
+gpu::PipelineInterface frameComputeInterface(std::uint32_t storageImages,
+                                             std::uint32_t pushConstantBytes = 0,
+                                             std::vector<std::uint32_t> specialization = {});
 
 class Pass {
 public:
@@ -52,17 +84,26 @@ public:
     virtual void addOutputChannels(gpu::Context&, image::Image&) {}
 };
 
+CameraView cameraView(const scene::Camera& camera, vk::Extent2D extent);
+shading::PinholeCamera pinholeCamera(const CameraView& view);
+
 // Which frame a render builds: the hybrid raster + ray-traced pipeline or the path tracer.
 enum class RenderMode { Hybrid, PathTrace };
 
-// One entry per pass in frame order (pipeline/pass_registry.cpp). A pass of another mode, or
-// whose `name` setting is 0, is not created, not recorded and absent from the timings.
+// The frames a pass takes part in: the hybrid mode without a scene renders a test frame.
+namespace frames {
+constexpr unsigned kTest = 1u, kHybrid = 2u, kPathTrace = 4u;
+} // namespace frames
+
+// One entry per pass in frame order (pipeline/pass_registry.cpp). A pass not in this frame, or
+// an optional pass whose on/off key (its name) is 0, is not created, not recorded and absent
+// from the timings.
 struct PassRegistration {
     std::string name;
     std::string description;
-    RenderMode mode;
-    bool needsScene;
-    std::unique_ptr<Pass> (*create)(gpu::Context& gpu, const FrameResources& resources,
+    unsigned frames; // bits of frames::
+    bool optional;   // has an on/off key named after the pass
+    std::unique_ptr<Pass> (*create)(gpu::Context& gpu, FrameResources& resources,
                                     const Settings& settings);
     std::vector<SettingDefinition> settings; // the pass's own keys besides its on/off key
 };

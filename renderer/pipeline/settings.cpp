@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
@@ -19,20 +20,39 @@ const char* typeName(SettingType type) {
         return "int";
     case SettingType::Float:
         return "float";
+    case SettingType::Choice:
+        return "choice";
     }
     return "?";
 }
 
-std::string formatValue(SettingType type, double value) {
+std::string formatValue(const SettingDefinition& d, double value) {
+    if (d.type == SettingType::Choice)
+        return d.choices.at(static_cast<std::size_t>(value));
     std::ostringstream out;
-    if (type == SettingType::Float)
+    if (d.type == SettingType::Float)
         out << value;
     else
         out << static_cast<long long>(value);
     return out.str();
 }
 
+std::string choiceList(const SettingDefinition& d) {
+    std::string list;
+    for (const std::string& choice : d.choices)
+        list += (list.empty() ? "" : "|") + choice;
+    return list;
+}
+
 } // namespace
+
+SettingDefinition choiceSetting(std::string name, std::vector<std::string> choices,
+                                std::size_t defaultIndex, std::string description) {
+    const double last = static_cast<double>(choices.size()) - 1.0;
+    return {
+        std::move(name),        SettingType::Choice, static_cast<double>(defaultIndex), 0.0, last,
+        std::move(description), std::move(choices)};
+}
 
 Settings::Settings(std::vector<SettingDefinition> definitions)
     : definitions_(std::move(definitions)) {
@@ -57,7 +77,13 @@ void Settings::assign(const std::string& keyEqualsValue) {
     double value = 0.0;
     const char* begin = text.data();
     const char* end = text.data() + text.size();
-    if (d.type == SettingType::Bool && (text == "true" || text == "on")) {
+    if (d.type == SettingType::Choice) {
+        const auto found = std::find(d.choices.begin(), d.choices.end(), text);
+        if (found == d.choices.end())
+            throw InputError("setting '" + key + "': '" + text + "' is not one of " +
+                             choiceList(d));
+        value = static_cast<double>(found - d.choices.begin());
+    } else if (d.type == SettingType::Bool && (text == "true" || text == "on")) {
         value = 1.0;
     } else if (d.type == SettingType::Bool && (text == "false" || text == "off")) {
         value = 0.0;
@@ -75,15 +101,22 @@ void Settings::set(const std::string& key, double value) {
         throw InputError("setting '" + key + "': " + typeName(d.type) + " expected, got " +
                          std::to_string(value));
     if (!(value >= d.minimum && value <= d.maximum))
-        throw InputError("setting '" + key + "': " + formatValue(d.type, value) +
-                         " is out of range [" + formatValue(d.type, d.minimum) + ", " +
-                         formatValue(d.type, d.maximum) + "]");
+        throw InputError(
+            "setting '" + key + "': " +
+            (d.type == SettingType::Choice ? std::to_string(value) : formatValue(d, value)) +
+            " is out of range [" + formatValue(d, d.minimum) + ", " + formatValue(d, d.maximum) +
+            "]");
     values_[key] = value;
 }
 
 double Settings::get(const std::string& key) const {
     definition(key);
     return values_.at(key);
+}
+
+const std::string& Settings::getChoice(const std::string& key) const {
+    const SettingDefinition& d = definition(key);
+    return d.choices.at(static_cast<std::size_t>(values_.at(key)));
 }
 
 nlohmann::json Settings::toJson() const {
@@ -94,6 +127,8 @@ nlohmann::json Settings::toJson() const {
             json[d.name] = v != 0.0;
         else if (d.type == SettingType::Int)
             json[d.name] = static_cast<long long>(v);
+        else if (d.type == SettingType::Choice)
+            json[d.name] = formatValue(d, v);
         else
             json[d.name] = v;
     }
@@ -107,9 +142,11 @@ std::string Settings::describe() const {
         << "description\n";
     for (const SettingDefinition& d : definitions_) {
         const std::string range =
-            "[" + formatValue(d.type, d.minimum) + ", " + formatValue(d.type, d.maximum) + "]";
+            d.type == SettingType::Choice
+                ? choiceList(d)
+                : "[" + formatValue(d, d.minimum) + ", " + formatValue(d, d.maximum) + "]";
         out << std::left << std::setw(28) << d.name << std::setw(7) << typeName(d.type)
-            << std::setw(10) << formatValue(d.type, d.defaultValue) << std::setw(20) << range
+            << std::setw(10) << formatValue(d, d.defaultValue) << std::setw(20) << range
             << d.description << "\n";
     }
     return out.str();

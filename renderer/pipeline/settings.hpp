@@ -10,7 +10,8 @@
 
 namespace glint {
 
-enum class SettingType { Bool, Int, Float };
+// Choice: one of `choices` by name; stored as its index.
+enum class SettingType { Bool, Int, Float, Choice };
 
 struct SettingDefinition {
     std::string name;
@@ -19,7 +20,12 @@ struct SettingDefinition {
     double minimum;
     double maximum;
     std::string description;
+    std::vector<std::string> choices{}; // Choice only; the range is [0, choices.size() - 1]
 };
+
+// A Choice setting: `choices[defaultIndex]` by default.
+SettingDefinition choiceSetting(std::string name, std::vector<std::string> choices,
+                                std::size_t defaultIndex, std::string description);
 
 class Settings {
 public:
@@ -33,6 +39,7 @@ public:
     int getInt(const std::string& key) const { return static_cast<int>(get(key)); }
     float getFloat(const std::string& key) const { return static_cast<float>(get(key)); }
     double get(const std::string& key) const;
+    const std::string& getChoice(const std::string& key) const;
 
     const std::vector<SettingDefinition>& definitions() const { return definitions_; }
     nlohmann::json toJson() const; // {"key": value} with JSON types matching each setting's type

@@ -29,14 +29,19 @@ GLINT_FN bool insideSun(IN(SceneLights) lights, IN(vec3) direction) {
            dot(direction, vec3(lights.sunDirection)) >= lights.sunDirection.w;
 }
 
-// Radiance arriving from a direction that leaves the scene: environment plus sun disc.
-GLINT_FN vec3 escapedRadiance(IN(SceneLights) lights, IN(vec3) direction) {
-    vec3 radiance = vec3(lights.environment);
+// Radiance of the environment (sky or constant) without the sun disc.
+GLINT_FN vec3 environmentRadiance(IN(SceneLights) lights, IN(vec3) direction) {
     if (lights.probabilities.w > 0.5f) {
         GradientSky sky = GradientSky(vec3(lights.skyZenith), vec3(lights.skyHorizon),
                                       vec3(lights.skyGround));
-        radiance = gradientSkyRadiance(sky, direction);
+        return gradientSkyRadiance(sky, direction);
     }
+    return vec3(lights.environment);
+}
+
+// Radiance arriving from a direction that leaves the scene: environment plus sun disc.
+GLINT_FN vec3 escapedRadiance(IN(SceneLights) lights, IN(vec3) direction) {
+    vec3 radiance = environmentRadiance(lights, direction);
     if (insideSun(lights, direction))
         radiance += vec3(lights.sunRadiance);
     return radiance;

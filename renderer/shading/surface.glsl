@@ -61,12 +61,14 @@ GLINT_FN void applyMaterialTextures(GLINT_SCENE_PARAMS IN(MaterialTextures) text
         material.layers[base].base.x *= sampleTexture(GLINT_SCENE_ARGS textures.textures.z, uv).z;
 }
 
-GLINT_FN Surface surfaceAt(GLINT_SCENE_PARAMS IN(Ray) ray, IN(Hit) hit) {
+// The surface at barycentrics (u, v) of a world triangle, seen along `direction`.
+GLINT_FN Surface surfaceOfTriangle(GLINT_SCENE_PARAMS IN(vec3) direction, uint worldTriangle,
+                                   IN(vec2) barycentrics) {
     Surface s;
-    s.worldTriangle = GLINT_INSTANCE_FIRST_TRIANGLE(hit.instance) + hit.primitive;
+    s.worldTriangle = worldTriangle;
     TriangleData triangle = GLINT_TRIANGLE(s.worldTriangle);
-    float u = hit.barycentrics.x;
-    float v = hit.barycentrics.y;
+    float u = barycentrics.x;
+    float v = barycentrics.y;
     float w = 1.0f - u - v;
     vec3 p0 = vec3(triangle.position0);
     vec3 p1 = vec3(triangle.position1);
@@ -99,7 +101,7 @@ GLINT_FN Surface surfaceAt(GLINT_SCENE_PARAMS IN(Ray) ray, IN(Hit) hit) {
     }
 
     // Opaque surfaces are shaded from the side the ray arrives on.
-    bool backFacing = dot(ray.direction, s.geometricNormal) > 0.0f;
+    bool backFacing = dot(direction, s.geometricNormal) > 0.0f;
     if (backFacing && !s.transmissive) {
         s.geometricNormal = -s.geometricNormal;
         normal = -normal;
@@ -118,6 +120,12 @@ GLINT_FN Surface surfaceAt(GLINT_SCENE_PARAMS IN(Ray) ray, IN(Hit) hit) {
     s.emitting = luminance(s.emission) > 0.0f && (textures.options.y > 0.5f || !backFacing);
     s.emissiveIndex = triangle.info.y;
     return s;
+}
+
+GLINT_FN Surface surfaceAt(GLINT_SCENE_PARAMS IN(Ray) ray, IN(Hit) hit) {
+    return surfaceOfTriangle(GLINT_SCENE_ARGS ray.direction,
+                             GLINT_INSTANCE_FIRST_TRIANGLE(hit.instance) + hit.primitive,
+                             hit.barycentrics);
 }
 
 GLINT_SHADING_END

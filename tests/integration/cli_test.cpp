@@ -167,8 +167,42 @@ TEST(Cli, RenderWritesImageTimingsAndTraceWithValidationClean) {
 TEST(Cli, ListSettingsNamesEveryPassKey) {
     const Result r = runGlint("render --list-settings");
     ASSERT_EQ(r.exitCode, 0);
-    for (const char* key : {"sky", "test_triangle", "camera.fov"})
+    for (const char* key : {"sky", "test_triangle", "camera.fov", "shadows", "shadows.rpp",
+                            "shadows.denoise", "shadows.mode", "ao", "ao.rpp", "ao.radius",
+                            "ao.mode", "taa", "tonemap.exposure", "pathtrace.spp_per_frame"})
         EXPECT_NE(r.out.find(key), std::string::npos) << key;
+    EXPECT_NE(r.out.find("raytrace|raster"), std::string::npos) << "choices are listed";
+}
+
+TEST(Cli, HybridSettingErrorsNameTheKey) {
+    for (const auto& [assignment, key] :
+         std::vector<std::pair<std::string, std::string>>{{"shadows.rpp=0.3", "shadows.rpp"},
+                                                          {"shadows.mode=magic", "shadows.mode"},
+                                                          {"ao.radius=-1", "ao.radius"},
+                                                          {"taa=2", "taa"}}) {
+        const Result r =
+            runGlint("render --scene cornell --width 16 --height 16 --frames 1 --set " +
+                     assignment + " --out " + (scratchDirectory() / "x.exr").string());
+        EXPECT_EQ(r.exitCode, 2) << assignment;
+        EXPECT_NE(r.err.find(key), std::string::npos) << r.err;
+        EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    }
+}
+
+TEST(Cli, HybridRenderOfASceneWritesImageTimingsAndTonemappedPreview) {
+    const auto dir = scratchDirectory();
+    const Result r = runGlint("render --scene cornell --width 48 --height 32 --frames 2 --warmup 1"
+                              " --out " +
+                              (dir / "h.exr").string() + " --preview " + (dir / "h.png").string() +
+                              " --timings " + (dir / "t.json").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto timings = nlohmann::json::parse(readAll(dir / "t.json"));
+    std::vector<std::string> names;
+    for (const auto& pass : timings["summary"]["passes"])
+        names.push_back(pass["name"]);
+    for (const char* pass : {"gbuffer", "shadows", "ao", "lighting", "taa", "tonemap"})
+        EXPECT_NE(std::find(names.begin(), names.end(), pass), names.end()) << pass;
+    EXPECT_TRUE(std::filesystem::exists(dir / "h.png"));
 }
 
 TEST(Cli, TraceTestAgreesWithEmbreeOnEveryBuiltInSceneAndBothGltfAssets) {

@@ -21,10 +21,12 @@ add_executable(gpu_tests
   gpu/profiler_test.cpp
   gpu/frame_loop_test.cpp
   gpu/gpu_trace_test.cpp
-  gpu/pathtrace_test.cpp)
+  gpu/pathtrace_test.cpp
+  gpu/hybrid_test.cpp)
 glint_add_shaders(gpu_tests gpu/pattern.comp gpu/busy.comp)
 target_link_libraries(gpu_tests PRIVATE glint_pipeline glint_reference glint_scene GTest::gtest_main
                       glint_warnings)
+target_compile_definitions(gpu_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gpu_tests PROPERTIES LABELS gpu ENVIRONMENT GLINT_VALIDATION=1
                      DISCOVERY_MODE PRE_TEST)
 add_subdirectory(scene)

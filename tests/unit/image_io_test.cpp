@@ -87,15 +87,18 @@ TEST(ImageIo, HalfExrKeepsStatisticsInFloatAndRefusesColourOverflow) {
 }
 
 TEST(ImageIo, PreviewPngUsesTheDocumentedCurve) {
-    Image image(3, 1, {"R", "G", "B"});
-    image.pixels = {0.0f, 0.0f, 0.0f, 0.2140f, 0.2140f, 0.2140f, 5.0f, 5.0f, 5.0f};
+    Image image(4, 1, {"R", "G", "B"});
+    image.pixels = {0.0f, 0.0f, 0.0f, 0.2140f, 0.2140f, 0.2140f,
+                    1.0f, 1.0f, 1.0f, 1000.0f, 1000.0f, 1000.0f};
     const fs::path path = scratch("preview.png");
     glint::image::writePreviewPng(image, path);
     const Image back = glint::image::readImage(path);
     EXPECT_EQ(back.at(0, 0, 0), 0.0f);
-    // sRGB(0.2140) = 0.5 to three digits; 8-bit quantisation adds at most half a step.
-    EXPECT_NEAR(back.at(1, 0, 1), 0.5f, 0.5f / 255.0f + 1e-3f);
-    EXPECT_EQ(back.at(2, 0, 2), 1.0f) << "values above 1 clamp";
+    // Hand-computed from tonemap.glsl's formula: sRGB(filmic(0.214)) = 0.45753, sRGB(filmic(1))
+    // = 0.83968; 8-bit quantisation adds at most half a step.
+    EXPECT_NEAR(back.at(1, 0, 1), 0.45753f, 0.5f / 255.0f + 1e-4f);
+    EXPECT_NEAR(back.at(2, 0, 0), 0.83968f, 0.5f / 255.0f + 1e-4f);
+    EXPECT_EQ(back.at(3, 0, 2), 1.0f) << "highlights compress to white";
 }
 
 TEST(ImageIo, UnreadableFilesAreInputErrorsNamingTheFile) {

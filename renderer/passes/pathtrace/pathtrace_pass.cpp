@@ -94,7 +94,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<Pass> createPathTracePass(gpu::Context& gpu, const FrameResources& resources,
+std::unique_ptr<Pass> createPathTracePass(gpu::Context& gpu, FrameResources& resources,
                                           const Settings& settings) {
     return std::make_unique<PathTracePass>(gpu, resources, settings);
 }

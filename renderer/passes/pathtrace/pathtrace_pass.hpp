@@ -8,7 +8,7 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createPathTracePass(gpu::Context& gpu, const FrameResources& resources,
+std::unique_ptr<Pass> createPathTracePass(gpu::Context& gpu, FrameResources& resources,
                                           const Settings& settings);
 
 } // namespace glint

@@ -47,7 +47,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<Pass> createSkyPass(gpu::Context& gpu, const FrameResources&, const Settings&) {
+std::unique_ptr<Pass> createSkyPass(gpu::Context& gpu, FrameResources&, const Settings&) {
     return std::make_unique<SkyPass>(gpu);
 }
 

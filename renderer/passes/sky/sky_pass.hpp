@@ -6,7 +6,7 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createSkyPass(gpu::Context& gpu, const FrameResources& resources,
+std::unique_ptr<Pass> createSkyPass(gpu::Context& gpu, FrameResources& resources,
                                     const Settings& settings);
 
 } // namespace glint

@@ -50,7 +50,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<Pass> createTestTrianglePass(gpu::Context& gpu, const FrameResources& resources,
+std::unique_ptr<Pass> createTestTrianglePass(gpu::Context& gpu, FrameResources& resources,
                                              const Settings&) {
     return std::make_unique<TestTrianglePass>(gpu, resources);
 }

@@ -3,17 +3,18 @@
 #include "pipeline/timings_report.hpp"
 
 namespace {
-std::vector<std::string> hybridPassNames() {
+// Without a scene the hybrid mode renders the test frame.
+std::vector<std::string> testFramePassNames() {
     std::vector<std::string> names;
     for (const auto& pass : glint::passRegistry())
-        if (pass.mode == glint::RenderMode::Hybrid)
+        if (pass.frames & glint::frames::kTest)
             names.push_back(pass.name);
     return names;
 }
 } // namespace
 
 TEST_F(GpuTest, FrameLoopTimesEveryEnabledPassOverFramesInFlight) {
-    const std::vector<std::string> expected = hybridPassNames();
+    const std::vector<std::string> expected = testFramePassNames();
     glint::Settings settings = glint::defaultSettings();
     glint::FrameLoop loop(gpu(), {64, 48}, settings);
     const glint::RunTimings run = loop.run({.frames = 7, .warmupFrames = 2, .framesInFlight = 3});
@@ -48,11 +49,13 @@ TEST_F(GpuTest, DisabledPassIsAbsentFromTheFrame) {
     settings.assign("test_triangle=0");
     glint::FrameLoop loop(gpu(), {32, 32}, settings);
     const glint::RunTimings run = loop.run({.frames = 2});
+    const std::vector<std::string> expected = {"sky", "tonemap"};
     for (const auto& frame : run.frames) {
-        ASSERT_EQ(frame.scopes.size(), 1u);
-        EXPECT_EQ(frame.scopes[0].name, "sky");
+        ASSERT_EQ(frame.scopes.size(), expected.size());
+        for (std::size_t p = 0; p < expected.size(); ++p)
+            EXPECT_EQ(frame.scopes[p].name, expected[p]);
     }
-    EXPECT_EQ(loop.passNames(), std::vector<std::string>{"sky"});
+    EXPECT_EQ(loop.passNames(), expected);
 }
 
 TEST_F(GpuTest, RerenderIsBitIdentical) {

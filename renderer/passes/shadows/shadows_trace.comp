@@ -1,0 +1,111 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Shadow visibility per pixel, before denoising: .x the sun's (fraction of shadow rays in its
+// cone that escape, or the shadow-map test in raster mode), .y the area lights' (unshadowed-
+// weighted fraction of light samples that are visible, the ratio Heitz et al. 2018 combine
+// with an unshadowed estimate), .w 1 where this pixel traced this frame.
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "passes/gbuffer/gbuffer.glsl"
+#include "passes/shadows/shadow_map.glsl"
+#include "shading/lights.glsl"
+
+layout(binding = 12, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = 13, rgba32f) uniform writeonly image2D raw;
+layout(binding = 14, r32f) uniform readonly image2D shadowMap;
+
+layout(constant_id = 0) const uint kRasterSun = 0u; // 1: the sun by the shadow map
+
+layout(push_constant) uniform Parameters {
+    uvec4 rays; // x: rays per pixel per light class, y: pixels per ray (period)
+    SunView sun;
+} parameters;
+
+const uint kShadowStream = 0x5bd1e995u;
+
+bool occluded(Surface s, vec3 direction, float distance) {
+    Ray ray;
+    ray.origin = surfaceSpawnOrigin(s, direction);
+    ray.tMin = 0.0;
+    ray.direction = direction;
+    ray.tMax = distance;
+    return traceAny(ray);
+}
+
+// Percentage-closer filtering over a 4x4 footprint scaled to the sun disc's penumbra at a
+// typical blocker distance of a hundredth of the scene's depth, with a slope-scaled bias.
+float shadowMapVisibility(Surface s, SceneLights lights) {
+    // A face turned away from the sun shadows itself (rays see this; a biased map would not).
+    if (dot(s.geometricNormal, parameters.sun.direction.xyz) <= 0.0)
+        return 0.0;
+    vec3 light = sunLightSpace(parameters.sun, s.position);
+    ivec2 size = imageSize(shadowMap);
+    vec2 texel = (light.xy * 0.5 + 0.5) * vec2(size);
+    float worldPerTexel = 2.0 * parameters.sun.centre.w / float(size.x);
+    float cosine = max(dot(s.geometricNormal, parameters.sun.direction.xyz), 0.05);
+    float bias = 2.0 * worldPerTexel * sqrt(1.0 - cosine * cosine) / cosine + worldPerTexel;
+    float penumbra = 0.02 * parameters.sun.direction.w * tan(acos(lights.sunDirection.w));
+    float spread = max(penumbra / worldPerTexel, 1.0);
+    float lit = 0.0;
+    for (int i = 0; i < 16; ++i) {
+        vec2 offset = (vec2(i & 3, i >> 2) - 1.5) / 1.5 * spread;
+        ivec2 tap = clamp(ivec2(texel + offset), ivec2(0), size - 1);
+        lit += light.z - bias <= imageLoad(shadowMap, tap).x ? 1.0 : 0.0;
+    }
+    return lit / 16.0;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (outsideFrame(pixel))
+        return;
+    uvec4 visibility = imageLoad(visibilityTarget, pixel);
+    if (gbufferIsSky(visibility)) {
+        imageStore(raw, pixel, vec4(1.0, 1.0, 0.0, 1.0));
+        return;
+    }
+    if (!tracedThisFrame(pixel, parameters.rays.y)) {
+        imageStore(raw, pixel, vec4(0.0));
+        return;
+    }
+    Surface s = gbufferSurface(visibility, pixel);
+    SceneLights lights = sceneLights;
+    Rng rng = makeRng(uint(pixel.y * frameSize().x + pixel.x), frame.frame.x, frame.frame.y ^ kShadowStream);
+    uint count = parameters.rays.x;
+
+    float sun = 1.0;
+    bool hasSun = lights.probabilities.x > 0.0 && lights.probabilities.y > 0.0;
+    if (hasSun && kRasterSun == 1u) {
+        sun = shadowMapVisibility(s, lights);
+    } else if (hasSun) {
+        float visible = 0.0;
+        for (uint i = 0u; i < count; ++i) {
+            // u.x = 0 selects the sun's cone in sampleLight.
+            LightSample l = sampleLight(lights, s.position, vec3(0.0, nextFloat(rng), nextFloat(rng)));
+            visible += occluded(s, l.direction, kDistantLight) ? 0.0 : 1.0;
+        }
+        sun = visible / float(count);
+    }
+
+    float area = 1.0;
+    if (lights.probabilities.z > 0.5) {
+        float weighted = 0.0;
+        float total = 0.0;
+        float areaShare = 1.0 - lights.probabilities.x;
+        for (uint i = 0u; i < count; ++i) {
+            // Rescaled into the area-light class of sampleLight's first coordinate.
+            float ux = min(lights.probabilities.x + nextFloat(rng) * areaShare, 0.99999994);
+            LightSample l = sampleLight(lights, s.position, vec3(ux, nextFloat(rng), nextFloat(rng)));
+            if (!l.valid || l.pdf <= 0.0)
+                continue;
+            float w = luminance(l.radiance) * max(dot(l.direction, s.normal), 0.0) / l.pdf;
+            if (w <= 0.0)
+                continue;
+            total += w;
+            weighted += occluded(s, l.direction, l.distance * (1.0 - 1e-4)) ? 0.0 : w;
+        }
+        area = total > 0.0 ? weighted / total : 1.0;
+    }
+    imageStore(raw, pixel, vec4(sun, area, 0.0, 1.0));
+}

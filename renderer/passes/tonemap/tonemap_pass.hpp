@@ -1,0 +1,12 @@
+#pragma once
+// Tonemap: the sRGB display image ("tonemap.display", what --preview writes) from the linear HDR
+// colour by shading/tonemap.glsl's exposure and filmic curve. Runs in every frame kind.
+
+#include "pipeline/pass.hpp"
+
+namespace glint {
+
+std::unique_ptr<Pass> createTonemapPass(gpu::Context& gpu, FrameResources& resources,
+                                        const Settings& settings);
+
+} // namespace glint
