@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // Opens a `glint report` folder in headless Chromium and checks it:
 //   node report_browser_test.js --report DIR --artifacts DIR [--chromium /usr/bin/chromium]
+//                               [--expect-history] [--expect-gate]
 // 1. index.html?selftest=1: the page's own self-check (report.js) must pass: every image loads,
 //    the A/B flip toggle swaps the image (click, then the F key), every chart has a Chart.js
 //    instance with data and painted pixels, and no error reached window.onerror or console.error.
@@ -26,6 +27,8 @@ function arg(name, fallback) {
 const report = path.resolve(arg('report'));
 const artifacts = path.resolve(arg('artifacts'));
 const chromium = arg('chromium', '/usr/bin/chromium');
+const expectHistory = process.argv.includes('--expect-history');
+const expectGate = process.argv.includes('--expect-gate');
 fs.mkdirSync(artifacts, { recursive: true });
 
 let failures = 0;
@@ -63,7 +66,7 @@ function selfTest(dir) {
   // versions: 'CONSOLE(12)'), at INFO whatever their level. The report logs nothing, so every
   // console message (an error, a failed resource, a library's warning) counts.
   const consoleErrors = (r.stderr || '').split('\n').filter(l => /:CONSOLE[:(]\d+\)?\]/.test(l));
-  return { verdict, consoleErrors, status: r.status, stderr: r.stderr || '' };
+  return { verdict, consoleErrors, status: r.status, stderr: r.stderr || '', dom: r.stdout || '' };
 }
 
 function checkByName(verdict, prefix) {
@@ -76,8 +79,10 @@ expect(main.verdict !== null, 'self-test verdict found in the dumped DOM' + (mai
 if (main.verdict) {
   for (const c of main.verdict.checks) expect(c.ok, c.name + (c.detail ? ': ' + c.detail : ''));
   expect(checkByName(main.verdict, 'chart renders').length >= 3, 'at least three charts checked (passes, FLIP and relMSE vs cost)');
+  if (expectHistory) expect(checkByName(main.verdict, 'chart renders: history').length >= 2, 'history charts checked (frame time and a metric at least)');
   expect(main.verdict.ok, 'self-test passes overall');
 }
+if (expectGate) expect(main.dom.includes('Gate verdicts (gate.json)') && main.dom.includes('comparisons'), 'the gate\'s verdicts are shown');
 expect(main.consoleErrors.length === 0, 'no console messages on chromium stderr' + (main.consoleErrors.length ? ': ' + main.consoleErrors.join(' | ') : ''));
 
 // 2. Screenshot as the CI artifact.

@@ -1,25 +1,33 @@
 #!/usr/bin/env bash
 # The report's browser test (CTest report_browser, label gpu):
 #   run_report_browser_test.sh GLINT ARTIFACTS
-# renders a small head and base results folder (make_fixture.js), records both into a SQLite
-# history when `glint record` exists, writes the report and checks it in headless Chromium
-# (report_browser_test.js). Leaves ARTIFACTS/report/ (the report) and ARTIFACTS/report.png.
+# sweeps a tiny spec (report_sweep.json: cornell, 64x36, path tracer at three sample counts,
+# scored against a 64x36 Embree reference rendered here) twice, as base and head; records both
+# into a SQLite history; gates head against base (gate.json); writes the report and checks it in
+# headless Chromium (report_browser_test.js). Leaves ARTIFACTS/report/ and ARTIFACTS/report.png.
 set -euo pipefail
 glint=$1
 artifacts=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$artifacts"
 mkdir -p "$artifacts"
-node "$here/make_fixture.js" --glint "$glint" --out "$artifacts/results"
-db_args=()
-if "$glint" record --help >/dev/null 2>&1; then
-  "$glint" record "$artifacts/results/base" --db "$artifacts/history.sqlite" >/dev/null
-  "$glint" record "$artifacts/results/head" --db "$artifacts/history.sqlite" >/dev/null
-  db_args=(--db "$artifacts/history.sqlite")
-else
-  echo "glint record not available: the report is checked without history"
+cd "$artifacts"
+cp "$here/report_sweep.json" spec.json
+mkdir -p refs
+"$glint" reference --scene cornell --width 64 --height 36 --spp 256 --store refs >/dev/null
+for side in base head; do
+  "$glint" sweep --spec spec.json --out "$side" >/dev/null
+  "$glint" record "$side" --db history.sqlite >/dev/null
+done
+# The gate's verdicts go into the head folder, where the report shows them. Same binary on both
+# sides, so it should pass; a noisy verdict (exit 1) is still a valid gate.json for the report.
+status=0
+"$glint" gate --baseline base --results head --json head/gate.json >/dev/null || status=$?
+if [[ $status -gt 1 || ! -f head/gate.json ]]; then
+  echo "glint gate failed (exit $status)" >&2
+  exit 1
 fi
-index=$("$glint" report --results "$artifacts/results/head" --base-results "$artifacts/results/base" \
-  "${db_args[@]}" --out "$artifacts/report")
+index=$("$glint" report --results head --base-results base --db history.sqlite --out report)
 echo "report: $index"
-node "$here/report_browser_test.js" --report "$artifacts/report" --artifacts "$artifacts"
+node "$here/report_browser_test.js" --report "$artifacts/report" --artifacts "$artifacts" \
+  --expect-history --expect-gate

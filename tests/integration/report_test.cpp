@@ -140,6 +140,11 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     writeConfig(dir / "head", "cornell-hybrid-16x8-c", "hybrid", {7.0}, 0.4, 1.0f);
     // Unfinished: no result.json.
     fs::create_directories(dir / "head" / "configs" / "cornell-hybrid-16x8-d");
+    // Failed in head (as `glint sweep` writes it: status, error, no samples).
+    writeConfig(dir / "base", "cornell-hybrid-16x8-e", "hybrid", {5.0}, 0.3, 1.0f);
+    writeText(dir / "head" / "configs" / "cornell-hybrid-16x8-e" / "result.json",
+              R"({"id":"cornell-hybrid-16x8-e","status":"failed","error":"render exited 3",
+                  "timing":{"frame_ms":[],"passes":[]},"metrics":null})");
 
     const fs::path out = dir / "report";
     const Result r = runGlint("report --results " + (dir / "head").string() + " --base-results " +
@@ -169,8 +174,13 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     EXPECT_NEAR(a["comparison"]["frame"]["ratio"].get<double>(), 2.0, 1e-9);
     EXPECT_FALSE(a["head_vs_base"]["identical"].get<bool>());
     EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["verdict"], "unchanged");
+    EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["frame"]["change"],
+              "too few repetitions");
     EXPECT_TRUE(config(data, "cornell-hybrid-16x8-b")["head_vs_base"]["identical"].get<bool>());
     EXPECT_EQ(config(data, "cornell-hybrid-16x8-c")["comparison"]["verdict"], "new");
+    const json& e = config(data, "cornell-hybrid-16x8-e");
+    EXPECT_EQ(e["comparison"]["verdict"], "failed");
+    EXPECT_EQ(e["comparison"]["reasons"], json::array({"render exited 3"}));
     EXPECT_EQ(data["history"]["available"], false);
     std::map<std::string, bool> frontier;
     for (const json& p : data["quality"][0]["points"])
@@ -183,6 +193,41 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     const Result again = runGlint("report --results " + (dir / "head").string() + " --out " + out.string());
     ASSERT_EQ(again.exitCode, 0) << again.err;
     EXPECT_TRUE(readData(out)["base"].is_null());
+    fs::remove_all(dir);
+}
+
+TEST(Report, ComparesAgainstABaselineFile) {
+    const fs::path dir = scratch();
+    writeRun(dir / "head", "c2");
+    writeConfig(dir / "head", "cornell-hybrid-16x8-b", "hybrid", {5.0, 5.2, 5.1}, 0.3, 1.0f);
+    const json summary = {{"median", 2.0}, {"min", 1.9}, {"max", 2.1}, {"samples", {1.9, 2.0, 2.1}}};
+    const json baseline = {
+        {"format", "glint-baseline-1"},
+        {"spec", "test"},
+        {"device_class", "cpu"},
+        {"provenance", {{"commit", "c1"}}},
+        {"configs",
+         {{"cornell-hybrid-16x8-b",
+           {{"exact", false}, {"frame_ms", summary}, {"passes", {{"main", summary}}},
+            {"metrics", {{"flip", 0.3}}}, {"image_hash", "x"}}}}}};
+    writeText(dir / "baselines" / "cpu" / "test.json", baseline.dump());
+    const fs::path out = dir / "report";
+    const Result r = runGlint("report --results " + (dir / "head").string() + " --baseline " +
+                              (dir / "baselines" / "cpu" / "test.json").string() + " --out " +
+                              out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json data = readData(out);
+    EXPECT_EQ(data["base_kind"], "baseline");
+    EXPECT_EQ(data["base"]["provenance"]["commit"], "c1");
+    const json& b = config(data, "cornell-hybrid-16x8-b");
+    EXPECT_EQ(b["comparison"]["verdict"], "regression"); // 5.1 ms against 2.0 ms
+    EXPECT_TRUE(b["base"]["images"]["preview"].is_null());
+    writeText(dir / "bad.json", R"({"format":"glint-baseline-1","configs":{"x":{"frame_ms":{}}}})");
+    const Result bad = runGlint("report --results " + (dir / "head").string() + " --baseline " +
+                                (dir / "bad.json").string() + " --out " + (dir / "o").string());
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("bad.json"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "o"));
     fs::remove_all(dir);
 }
 

@@ -30,13 +30,9 @@ constexpr double kTimeRatio = 1.10;
 constexpr double kFlipAbsolute = 0.005;
 constexpr double kFlipRelative = 0.05;
 constexpr double kRelMseRelative = 0.10;
-
-std::vector<double> numbers(const json& array) {
-    std::vector<double> values;
-    for (const json& v : array)
-        values.push_back(v.get<double>());
-    return values;
-}
+// Fewer repetitions than this on either side give no time verdict: two samples per side
+// separate by chance too often on a shared machine.
+constexpr int kMinRepetitions = 3;
 
 // Copies `source` into the report when it exists; returns its path relative to the report.
 json copyIfPresent(const fs::path& source, const fs::path& stage, const fs::path& relative) {
@@ -65,17 +61,43 @@ std::optional<fs::path> findReference(const json& result, const fs::path& result
     return std::nullopt;
 }
 
+bool failed(const ConfigResult& config) {
+    return config.result.contains("status") && config.result["status"] != "ok";
+}
+
+// Numbers only: the report shows numeric metrics; anything else (objects, strings) stays out.
+json numericMetrics(const json& r) {
+    if (!r.contains("metrics") || !r["metrics"].is_object())
+        return nullptr;
+    json m = json::object();
+    for (const auto& [key, value] : r["metrics"].items())
+        if (value.is_number())
+            m[key] = value;
+    return m;
+}
+
 json side(const ConfigResult& config, const std::string& name, const fs::path& stage) {
     const json& r = config.result;
     const std::string id = r["id"];
     const fs::path img = fs::path("img") / id;
     json s;
-    s["frame_ms"] = spread(numbers(r["timing"]["frame_ms"]));
+    const json timing = r.contains("timing") && r["timing"].is_object() ? r["timing"] : json::object();
+    const auto samples = [](const json& v) {
+        std::vector<double> out;
+        if (v.is_array())
+            for (const json& x : v)
+                if (x.is_number())
+                    out.push_back(x.get<double>());
+        return out;
+    };
+    s["frame_ms"] = spread(samples(timing.value("frame_ms", json::array())));
     s["passes"] = json::array();
-    if (r["timing"].contains("passes"))
-        for (const json& pass : r["timing"]["passes"])
-            s["passes"].push_back({{"name", pass["name"]}, {"ms", spread(numbers(pass["ms"]))}});
-    s["metrics"] = r.contains("metrics") ? r["metrics"] : json(nullptr);
+    for (const json& pass : timing.value("passes", json::array()))
+        if (pass.is_object() && pass.contains("name") && pass.contains("ms"))
+            s["passes"].push_back({{"name", pass["name"]}, {"ms", spread(samples(pass["ms"]))}});
+    s["metrics"] = numericMetrics(r);
+    s["status"] = r.value("status", "ok");
+    s["error"] = r.contains("error") ? r["error"] : json(nullptr);
     for (const char* key : {"image_hash", "wall_s", "counts", "reference", "repetitions"})
         s[key] = r.contains(key) ? r[key] : json(nullptr);
     s["images"] = {
@@ -153,12 +175,14 @@ json compare(const json& head, const json& base, bool exact) {
         const bool separated = h["min"].get<double>() > b["max"].get<double>() ||
                                h["max"].get<double>() < b["min"].get<double>();
         std::string change = "unchanged";
-        if (std::isfinite(ratio) && separated && ratio >= kTimeRatio)
+        if (h["n"].get<int>() < kMinRepetitions || b["n"].get<int>() < kMinRepetitions)
+            change = "too few repetitions";
+        else if (std::isfinite(ratio) && separated && ratio >= kTimeRatio)
             change = "slower";
         else if (std::isfinite(ratio) && separated && ratio <= 1.0 / kTimeRatio)
             change = "faster";
         into["change"] = change;
-        if (change != "unchanged") {
+        if (change == "slower" || change == "faster") {
             char text[160];
             std::snprintf(text, sizeof text, "%s %s: x%.3f (%.3f -> %.3f ms)", what.c_str(),
                           change.c_str(), ratio, bm, hm);
@@ -233,7 +257,8 @@ json qualityVsCost(const json& configs, const char* metricName) {
         if (!c.contains("head") || !c["head"]["metrics"].is_object())
             continue;
         const json& m = c["head"]["metrics"];
-        if (!m.contains(metricName) || !m[metricName].is_number())
+        if (!m.contains(metricName) || !m[metricName].is_number() ||
+            !c["head"]["frame_ms"]["median"].is_number())
             continue;
         const double cost = c["head"]["frame_ms"]["median"];
         const double error = m[metricName];
@@ -276,7 +301,8 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
     const ResultsFolder head = loadResults(options.results);
     std::optional<ResultsFolder> base;
     if (options.base)
-        base = loadResults(*options.base);
+        base = options.baseKind == "baseline" ? loadBaseline(*options.base, head)
+                                              : loadResults(*options.base);
 
     json data;
     data["format"] = "glint-report-1";
@@ -286,6 +312,7 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
     data["base_kind"] = base ? json(options.baseKind) : json(nullptr);
     data["gate"] = head.gate ? *head.gate : json(nullptr);
     data["thresholds"] = {{"time_ratio", kTimeRatio},
+                          {"min_repetitions", kMinRepetitions},
                           {"flip_absolute", kFlipAbsolute},
                           {"flip_relative", kFlipRelative},
                           {"relmse_relative", kRelMseRelative}};
@@ -322,9 +349,16 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
             entry["images"]["reference"] = entry["head"]["images"]["reference"].is_null()
                                                ? entry["base"]["images"]["reference"]
                                                : entry["head"]["images"]["reference"];
-        if (h)
-            addImageComparisons(entry, *h, b, head.dir, stage);
-        if (h && b)
+        if (h && !failed(*h))
+            addImageComparisons(entry, *h, b && !failed(*b) ? b : nullptr, head.dir, stage);
+        if ((h && failed(*h)) || (b && failed(*b))) {
+            const json& broken = h && failed(*h) ? entry["head"] : entry["base"];
+            entry["comparison"] = {
+                {"verdict", h && failed(*h) ? "failed" : "base failed"},
+                {"reasons", json::array({broken["error"].is_string() ? broken["error"]
+                                                                      : json("failed")})}};
+        }
+        else if (h && b)
             entry["comparison"] = compare(entry["head"], entry["base"], exact);
         else
             entry["comparison"] = {{"verdict", h ? (base ? "new" : "head only") : "removed"},

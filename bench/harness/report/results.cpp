@@ -48,6 +48,10 @@ void validateResult(const fs::path& file, const json& r, const std::string& fold
     for (const char* key : {"scene", "mode"})
         if (r.contains(key) && !r[key].is_string() && !r[key].is_null())
             bad(file, std::string("field '") + key + "' is not a string");
+    // A configuration that failed (status other than "ok") keeps whatever it has: the report
+    // shows it as failed with its error.
+    if (r.contains("status") && r["status"] != "ok")
+        return;
     for (const char* key : {"width", "height"})
         if (!r.contains(key) || !r[key].is_number_integer() || r[key].get<long long>() <= 0)
             bad(file, std::string("missing or invalid '") + key + "'");
@@ -67,9 +71,6 @@ void validateResult(const fs::path& file, const json& r, const std::string& fold
     if (r.contains("metrics") && !r["metrics"].is_null()) {
         if (!r["metrics"].is_object())
             bad(file, "'metrics' is neither an object nor null");
-        for (const auto& [key, value] : r["metrics"].items())
-            if (!value.is_number() && !value.is_null())
-                bad(file, "metric '" + key + "' is not a number");
     }
 }
 
@@ -124,6 +125,68 @@ ResultsFolder loadResults(const fs::path& dir) {
     if (fs::is_regular_file(gateFile))
         folder.gate = readJson(gateFile);
     return folder;
+}
+
+namespace {
+
+// A baseline entry's timing summary holds its raw samples.
+json samplesOf(const fs::path& file, const json& summary, const std::string& what) {
+    if (!summary.is_object() || !summary.contains("samples") || !isNumberArray(summary["samples"]))
+        bad(file, what + " has no samples");
+    return summary["samples"];
+}
+
+ResultsFolder fromBaselineFile(const fs::path& file) {
+    const json data = readJson(file);
+    if (!data.is_object() || data.value("format", std::string()) != "glint-baseline-1")
+        bad(file, "format is not \"glint-baseline-1\"");
+    if (!data.contains("configs") || !data["configs"].is_object())
+        bad(file, "missing object 'configs'");
+    ResultsFolder folder;
+    folder.dir = file;
+    folder.run = {{"format", "glint-results-1"},
+                  {"provenance", data.value("provenance", json::object())},
+                  {"spec_path", file.string()}};
+    for (const auto& [id, entry] : data["configs"].items()) {
+        json passes = json::array();
+        if (entry.contains("passes") && entry["passes"].is_object())
+            for (const auto& [name, summary] : entry["passes"].items())
+                passes.push_back({{"name", name},
+                                  {"ms", samplesOf(file, summary, id + " pass " + name)}});
+        json settings = entry.value("settings", json::object());
+        json result = {{"id", id},
+                       {"exact", entry.value("exact", false)},
+                       {"settings", settings},
+                       {"timing",
+                        {{"frame_ms", samplesOf(file, entry.value("frame_ms", json()), id + " frame_ms")},
+                         {"passes", passes}}},
+                       {"metrics", entry.contains("metrics") ? entry["metrics"] : json(nullptr)},
+                       {"image_hash", entry.value("image_hash", json(nullptr))}};
+        // The folder does not exist: nothing is copied from it.
+        folder.configs.emplace(id, ConfigResult{file.parent_path() / ".no-images" / id, result});
+    }
+    return folder;
+}
+
+} // namespace
+
+ResultsFolder loadBaseline(const fs::path& path, const ResultsFolder& head) {
+    if (fs::is_regular_file(path / "run.json"))
+        return loadResults(path);
+    if (fs::is_regular_file(path))
+        return fromBaselineFile(path);
+    if (!fs::is_directory(path))
+        bad(path, "neither a results folder, a baseline file nor a baselines folder");
+    const json provenance = head.run.value("provenance", json::object());
+    const std::string deviceClass = provenance.value("device_class", std::string());
+    const std::string spec = head.run.contains("spec") && head.run["spec"].is_object()
+                                 ? head.run["spec"].value("name", std::string())
+                                 : std::string();
+    const fs::path file = path / deviceClass / (spec + ".json");
+    if (deviceClass.empty() || spec.empty() || !fs::is_regular_file(file))
+        bad(path, "no baseline for device class '" + deviceClass + "' and spec '" + spec +
+                      "' (expected " + file.string() + ")");
+    return fromBaselineFile(file);
 }
 
 } // namespace glint::report

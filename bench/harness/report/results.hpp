@@ -27,6 +27,11 @@ struct ResultsFolder {
 
 ResultsFolder loadResults(const std::filesystem::path& dir);
 
+// The base of --baseline: a results folder, a glint-baseline-1 file (`glint baseline update`),
+// or a baselines root, where <root>/<device class>/<spec name>.json is chosen by head's
+// provenance and spec. A baseline carries numbers only: its configurations have no images.
+ResultsFolder loadBaseline(const std::filesystem::path& path, const ResultsFolder& head);
+
 // Median, min and max of samples (throws nothing; empty gives nulls).
 nlohmann::json spread(const std::vector<double>& samples);
 

@@ -7,6 +7,7 @@
   const R = window.GLINT_REPORT;
   const charts = [];
   const flipPanes = [];
+  const viewGroups = [];
   let activeCard = null;
 
   // ---------- helpers ----------
@@ -84,16 +85,23 @@
     const scalars = Object.entries(gate).filter(([, v]) => v === null || typeof v !== 'object');
     if (scalars.length) box.appendChild(el('p', {}, scalars.map(([k, v]) => el('span', { class: 'mono' }, k + ': ',
       /verdict|status|result/.test(k) ? verdictBadge(String(v)) : String(v), '   '))));
+    const preferred = ['verdict', 'config', 'kind', 'metric', 'base', 'head', 'ratio', 'interval', 'p_value', 'threshold', 'note'];
+    const cell = (c, v) => {
+      if (/verdict|status/.test(c) && typeof v === 'string') return el('td', {}, verdictBadge(v));
+      if (Array.isArray(v) && v.every(isNum)) return el('td', { class: 'num', text: '[' + v.map(x => fmt(x, 3)).join(', ') + ']' });
+      return el('td', { class: isNum(v) ? 'num' : 'mono', text: v === undefined || v === null ? '' : typeof v === 'object' ? JSON.stringify(v) : isNum(v) ? fmt(v) : String(v) });
+    };
+    const table = (rows, cols) => el('table', {}, el('thead', {}, el('tr', {}, cols.map(c => el('th', { class: /^(base|head|ratio|p_value|threshold)$/.test(c) ? 'num' : null, text: c })))),
+      el('tbody', {}, rows.map(o => el('tr', {}, cols.map(c => cell(c, o[c]))))));
     for (const [key, value] of Object.entries(gate)) {
       if (!Array.isArray(value) || !value.length || typeof value[0] !== 'object') continue;
-      const cols = [...new Set(value.flatMap(o => Object.keys(o)))];
-      box.appendChild(el('h4', { text: key }));
-      box.appendChild(el('table', {}, el('thead', {}, el('tr', {}, cols.map(c => el('th', { text: c })))),
-        el('tbody', {}, value.map(o => el('tr', {}, cols.map(c => {
-          const v = o[c];
-          if (/verdict|status/.test(c) && typeof v === 'string') return el('td', {}, verdictBadge(v));
-          return el('td', { class: isNum(v) ? 'num' : 'mono', text: v === undefined ? '' : typeof v === 'object' ? JSON.stringify(v) : isNum(v) ? fmt(v) : String(v) });
-        }))))));
+      const keys = [...new Set(value.flatMap(o => Object.keys(o)))];
+      const cols = [...preferred.filter(k => keys.includes(k)), ...keys.filter(k => !preferred.includes(k) && !/samples$/.test(k))];
+      // Checks that passed are folded away; regressions and unknowns stay in view.
+      const passed = value.filter(o => o.verdict === 'pass'), rest = value.filter(o => o.verdict !== 'pass');
+      box.appendChild(el('h4', { text: key + ' (' + rest.length + ' not passed, ' + passed.length + ' passed)' }));
+      if (rest.length) box.appendChild(table(rest, cols));
+      if (passed.length) box.appendChild(el('details', {}, el('summary', { text: passed.length + ' passed checks' }), table(passed, cols)));
     }
     return box;
   }
@@ -108,7 +116,7 @@
     card.appendChild(el('p', {}, 'Head ', el('code', { text: shortCommit(head.commit) + (head.dirty ? ' (dirty)' : '') }),
       R.base ? [' against ' + (R.base_kind === 'baseline' ? 'baseline ' : 'base '), el('code', { text: shortCommit((R.base.provenance || {}).commit) })] : ' (no base given: nothing to compare against)',
       el('span', { class: 'muted', text: '  ·  report written ' + R.generated })));
-    card.appendChild(el('div', { class: 'badges' }, ['regression', 'improvement', 'unchanged', 'new', 'removed', 'head only']
+    card.appendChild(el('div', { class: 'badges' }, ['regression', 'failed', 'base failed', 'improvement', 'unchanged', 'new', 'removed', 'head only']
       .filter(v => counts[v]).map(v => el('span', {}, verdictBadge(counts[v] + ' ' + (v === 'head only' ? 'head only' : v + (counts[v] > 1 && v !== 'unchanged' && v !== 'new' && v !== 'removed' ? 's' : '')), true, v)))));
     if (R.gate) {
       card.appendChild(el('p', {}, 'Gate: ', verdictBadge(String(R.gate.verdict || 'unknown'), true),
@@ -121,7 +129,7 @@
       const t = R.thresholds;
       card.appendChild(el('div', { class: 'sub' }, el('h4', { text: 'Head vs base, per configuration' }),
         el('p', { class: 'note', text: 'The report\'s own comparison' + (R.gate ? ' (the gate\'s verdicts above are authoritative)' : '') +
-          ': a time change counts when the medians differ by ×' + t.time_ratio + ' and the repetitions\' ranges do not overlap; FLIP when it moves by more than max(' +
+          ': a time change counts when the medians differ by ×' + t.time_ratio + ' and the repetitions\' ranges do not overlap, with at least ' + t.min_repetitions + ' repetitions a side; FLIP when it moves by more than max(' +
           t.flip_absolute + ', ' + (100 * t.flip_relative) + '%), relMSE by ' + (100 * t.relmse_relative) + '%; an exact configuration must keep its image hash.' }),
         el('table', {}, el('thead', {}, el('tr', {}, ['configuration', 'verdict', 'frame ×', 'ΔFLIP', 'ΔrelMSE', 'reasons'].map((h, i) => el('th', { class: i >= 2 && i <= 4 ? 'num' : null, text: h })))),
           el('tbody', {}, R.configs.map(c => {
@@ -141,6 +149,7 @@
   // ---------- configurations: viewers with flip, synchronised zoom and pan ----------
   function makeViewGroup() {
     const group = { s: 1, x: 0, y: 0, imgs: [] };
+    viewGroups.push(group);
     group.apply = () => {
       for (const img of group.imgs) img.style.transform = 'translate(' + (group.x * 100) + '%,' + (group.y * 100) + '%) scale(' + group.s + ')';
     };
@@ -234,11 +243,21 @@
       const hp = (hs.passes || []).find(p => p.name === name), bp = (bs.passes || []).find(p => p.name === name);
       row('  pass ' + name + ' ms', hp && hp.ms.median, bp && bp.ms.median, true, 3, [msSpread(hp && hp.ms), msSpread(bp && bp.ms)]);
     }
-    const metricNames = [['flip', true], ['flip_hdr', true], ['relmse', true], ['psnr', false], ['ssim', false], ['nan', true], ['inf', true], ['negative', true]];
+    const metricNames = [['flip', true], ['flip_hdr', true], ['relmse', true], ['psnr', false], ['ssim', false], ['welch_reject', true], ['nan', true], ['inf', true], ['negative', true]];
     for (const [m, lower] of metricNames) {
       const hv = hs.metrics ? hs.metrics[m] : undefined, bv = bs.metrics ? bs.metrics[m] : undefined;
       if (hv === undefined && bv === undefined) continue;
       row(m, hv, bv, lower, m === 'nan' || m === 'inf' || m === 'negative' ? 0 : undefined);
+    }
+    // Low-noise counts ({pass: {counter: [per repetition]}}): medians.
+    const countMedian = (counts, pass, name) => {
+      const v = counts && counts[pass] && counts[pass][name];
+      const a = Array.isArray(v) ? v.filter(isNum).sort((x, y) => x - y) : isNum(v) ? [v] : [];
+      return a.length ? (a.length % 2 ? a[(a.length - 1) / 2] : 0.5 * (a[a.length / 2 - 1] + a[a.length / 2])) : undefined;
+    };
+    for (const pass of [...new Set([...Object.keys(hs.counts || {}), ...Object.keys(bs.counts || {})])]) {
+      const counters = [...new Set([...Object.keys((hs.counts || {})[pass] || {}), ...Object.keys((bs.counts || {})[pass] || {})])];
+      for (const name of counters) row('count ' + pass + ' ' + name, countMedian(hs.counts, pass, name), countMedian(bs.counts, pass, name), true, 0);
     }
     if (!hs.metrics && !bs.metrics) rows.push(el('tr', {}, el('td', { colspan: 5, class: 'note', text: 'unscored (no reference for this configuration)' })));
     if (c.head_vs_base && isNum(c.head_vs_base.flip)) {
@@ -273,7 +292,7 @@
       const overrides = c.overrides && Object.keys(c.overrides).length ? Object.entries(c.overrides).map(([k, v]) => k + '=' + v).join(' ') : 'defaults';
       const card = el('article', { class: 'card config', id: 'cfg-' + c.id, onmouseenter: () => { activeCard = card; } },
         el('div', { class: 'cfg-head' }, el('h3', { class: 'mono', text: c.id }), verdictBadge(c.comparison.verdict),
-          el('span', { class: 'meta', text: [c.scene || 'test frame', c.mode, c.width + '×' + c.height, 'frames ' + c.frames, overrides, c.exact ? 'exact' : ''].filter(Boolean).join(' · ') })),
+          el('span', { class: 'meta', text: [c.scene || 'test frame', c.mode, c.width ? c.width + '×' + c.height : '', 'frames ' + c.frames, overrides, c.exact ? 'exact' : ''].filter(Boolean).join(' · ') })),
         (c.comparison.reasons || []).length ? el('p', { class: 'worse', text: c.comparison.reasons.join('; ') }) : null,
         gateFor(c.id));
       card.flips = [];
@@ -338,7 +357,9 @@
     const card = el('div', { class: 'card' });
     card.appendChild(el('p', { class: 'muted', text: 'Stacked median GPU time of each pass (median over repetitions of each repetition\'s median frame)' +
       (R.base ? ', head (solid) beside base (light)' : '') + '; the whisker is the frame time: min–max over repetitions, tick at the median.' }));
-    const names = [...new Set(configs.flatMap(c => [...((c.head || {}).passes || []), ...((c.base || {}).passes || [])].map(p => p.name)))];
+    const allNames = [...new Set(configs.flatMap(c => [...((c.head || {}).passes || []), ...((c.base || {}).passes || [])].map(p => p.name)))];
+    // Sub-scopes ("pass/stage") lie inside their pass: stacking them too would count them twice.
+    const names = allNames.filter(n => !n.includes('/'));
     const datasets = [];
     const sides = R.base ? ['head', 'base'] : ['head'];
     for (const side of sides) {
@@ -368,7 +389,7 @@
     });
     // Table with every number and the traces.
     const rows = configs.map(c => el('tr', {}, el('td', {}, el('a', { href: '#cfg-' + c.id, class: 'mono', text: c.id })),
-      names.map(n => {
+      allNames.map(n => {
         const hp = ((c.head || {}).passes || []).find(p => p.name === n), bp = ((c.base || {}).passes || []).find(p => p.name === n);
         const ratio = hp && bp && bp.ms.median > 0 ? hp.ms.median / bp.ms.median : null;
         const cmp = (c.comparison && c.comparison.passes || []).find(p => p.name === n);
@@ -377,7 +398,7 @@
       el('td', { class: 'num' }, msSpread((c.head || {}).frame_ms)),
       el('td', {}, [c.head && c.head.trace ? el('a', { href: url(c.head.trace), text: 'head' }) : null, c.base && c.base.trace ? [' ', el('a', { href: url(c.base.trace), text: 'base' })] : null])));
     card.appendChild(el('div', { class: 'sub' }, el('h4', { text: 'Per pass, head median ms (min–max over repetitions)' }),
-      el('table', {}, el('thead', {}, el('tr', {}, el('th', { text: 'configuration' }), names.map(n => el('th', { class: 'num', text: n })), el('th', { class: 'num', text: 'frame' }), el('th', { text: 'Perfetto trace' }))),
+      el('table', {}, el('thead', {}, el('tr', {}, el('th', { text: 'configuration' }), allNames.map(n => el('th', { class: 'num', text: n })), el('th', { class: 'num', text: 'frame' }), el('th', { text: 'Perfetto trace' }))),
         el('tbody', {}, rows))));
     s.appendChild(card);
   }
@@ -507,6 +528,19 @@
         before + ' -> ' + afterClick + ' -> ' + afterKey);
     } else {
       check('flip toggle swaps the image', !(R && R.base), R && R.base ? 'no flip viewer although a base was given' : 'no base: no flip viewer');
+    }
+    const synced = viewGroups.find(g => g.imgs.length >= 2);
+    if (synced) {
+      const viewport = synced.imgs[0].parentElement;
+      const r = viewport.getBoundingClientRect();
+      viewport.dispatchEvent(new WheelEvent('wheel', { deltaY: -400, clientX: r.left + r.width / 3, clientY: r.top + r.height / 3, bubbles: true, cancelable: true }));
+      const zoomed = synced.imgs.map(img => img.style.transform);
+      viewport.dispatchEvent(new MouseEvent('dblclick', { bubbles: true }));
+      const reset = synced.imgs.map(img => img.style.transform);
+      check('zoom is synchronised across a configuration\'s viewers', synced.s === 1 && zoomed.every(t => t === zoomed[0]) && /scale\((?!1\))/.test(zoomed[0]) &&
+        reset.every(t => /scale\(1\)/.test(t)), zoomed[0] + ' on ' + zoomed.length + ' viewers, then ' + reset[0]);
+    } else {
+      check('zoom is synchronised across a configuration\'s viewers', false, 'no configuration with two viewers');
     }
     const canvases = [...document.querySelectorAll('canvas.chart')];
     check('chart library loaded', typeof Chart === 'function', typeof Chart);
