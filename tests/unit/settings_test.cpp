@@ -5,10 +5,35 @@
 
 using glint::InputError;
 
-TEST(Settings, EveryPassHasAnOnOffKeyNamedAfterIt) {
+TEST(Settings, EveryOptionalPassHasAnOnOffKeyNamedAfterIt) {
     const glint::Settings settings = glint::defaultSettings();
-    for (const auto& pass : glint::passRegistry())
-        EXPECT_TRUE(settings.getBool(pass.name)) << pass.name;
+    int optional = 0;
+    for (const auto& pass : glint::passRegistry()) {
+        if (pass.optional) {
+            EXPECT_TRUE(settings.getBool(pass.name)) << pass.name;
+            ++optional;
+        } else {
+            EXPECT_THROW(settings.get(pass.name), InputError) << pass.name << " is not optional";
+        }
+    }
+    EXPECT_GE(optional, 3) << "shadows, ao and taa at least";
+    for (const char* name : {"shadows", "ao", "taa"})
+        EXPECT_TRUE(settings.getBool(name)) << name;
+}
+
+TEST(Settings, ChoicesParseByNameAndListTheAlternatives) {
+    glint::Settings settings = glint::defaultSettings();
+    EXPECT_EQ(settings.getChoice("shadows.mode"), "raytrace");
+    settings.assign("shadows.mode=raster");
+    EXPECT_EQ(settings.getChoice("shadows.mode"), "raster");
+    EXPECT_EQ(settings.toJson()["shadows.mode"], "raster");
+    try {
+        settings.assign("shadows.mode=magic");
+        FAIL() << "an unknown choice must be rejected";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("raytrace|raster"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(settings.getChoice("shadows.mode"), "raster") << "a rejected value must not stick";
 }
 
 TEST(Settings, AssignParsesTypedValues) {
