@@ -38,8 +38,8 @@ void writeText(const fs::path& path, const std::string& text) {
 
 fs::path scratch() {
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir =
-        fs::temp_directory_path() / ("glint-report-" + std::to_string(::getpid()) + "-" + test->name());
+    const fs::path dir = fs::temp_directory_path() /
+                         ("glint-report-" + std::to_string(::getpid()) + "-" + test->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -54,7 +54,9 @@ Result runGlint(const std::string& arguments) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
 }
 
-int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int lines(const std::string& text) {
+    return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 image::Image gradient(int w, int h, float scale) {
     image::Image img(w, h, {"R", "G", "B"});
@@ -88,13 +90,22 @@ void writeConfig(const fs::path& dir, const std::string& id, const std::string& 
     writeText(c / "trace.json", R"({"traceEvents":[]})");
     json passes = json::array({{{"name", "main"}, {"ms", frameMs}}});
     writeText(c / "result.json",
-              json{{"id", id}, {"scene", "cornell"}, {"mode", mode}, {"width", 16}, {"height", 8},
-                   {"settings", json::object()}, {"overrides", json::object()}, {"frames", 2},
-                   {"warmup", 1}, {"repetitions", frameMs.size()}, {"exact", false},
+              json{{"id", id},
+                   {"scene", "cornell"},
+                   {"mode", mode},
+                   {"width", 16},
+                   {"height", 8},
+                   {"settings", json::object()},
+                   {"overrides", json::object()},
+                   {"frames", 2},
+                   {"warmup", 1},
+                   {"repetitions", frameMs.size()},
+                   {"exact", false},
                    {"timing", {{"frame_ms", frameMs}, {"passes", passes}}},
                    {"counts", json::object()},
                    {"metrics", {{"flip", flip}, {"relmse", flip / 10}, {"psnr", 30.0}}},
-                   {"reference", nullptr}, {"image_hash", "h" + std::to_string(imageScale)},
+                   {"reference", nullptr},
+                   {"image_hash", "h" + std::to_string(imageScale)},
                    {"wall_s", 1.0}}
                   .dump());
 }
@@ -131,9 +142,12 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     writeRun(dir / "head", "headcommit");
     writeRun(dir / "base", "basecommit");
     // Slower beyond the ratio with separated repetitions: a regression.
-    writeConfig(dir / "head", "cornell-pathtrace-16x8-a", "pathtrace", {20.0, 22.0, 24.0}, 0.35, 1.0f);
-    writeConfig(dir / "base", "cornell-pathtrace-16x8-a", "pathtrace", {10.0, 11.0, 12.0}, 0.35, 1.1f);
-    // Same times, overlapping: unchanged; cheapest and best of all: on the frontier (a is dominated).
+    writeConfig(dir / "head", "cornell-pathtrace-16x8-a", "pathtrace", {20.0, 22.0, 24.0}, 0.35,
+                1.0f);
+    writeConfig(dir / "base", "cornell-pathtrace-16x8-a", "pathtrace", {10.0, 11.0, 12.0}, 0.35,
+                1.1f);
+    // Same times, overlapping: unchanged; cheapest and best of all: on the frontier (a is
+    // dominated).
     writeConfig(dir / "head", "cornell-hybrid-16x8-b", "hybrid", {5.0, 6.0}, 0.3, 1.0f);
     writeConfig(dir / "base", "cornell-hybrid-16x8-b", "hybrid", {5.5, 6.5}, 0.3, 1.0f);
     // Dominated by b (slower and worse), and only in head: new.
@@ -148,18 +162,20 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
 
     const fs::path out = dir / "report";
     const Result r = runGlint("report --results " + (dir / "head").string() + " --base-results " +
-                           (dir / "base").string() + " --out " + out.string());
+                              (dir / "base").string() + " --out " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.out, (out / "index.html").string() + "\n");
     for (const char* file : {"index.html", "data.js", "report.js", "report.css", "lib/chart.min.js",
                              "lib/LICENSE.chart.js.txt"})
         EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
-    EXPECT_NE(readAll(out / "lib/LICENSE.chart.js.txt").find("Chart.js Contributors"), std::string::npos);
+    EXPECT_NE(readAll(out / "lib/LICENSE.chart.js.txt").find("Chart.js Contributors"),
+              std::string::npos);
     const fs::path img = out / "img" / "cornell-pathtrace-16x8-a";
     for (const char* file : {"head.png", "base.png", "reference-head.png", "flip-head.png",
                              "flip-head-vs-base.png", "relmse-head-vs-base.png"})
         EXPECT_TRUE(fs::is_regular_file(img / file)) << file;
-    EXPECT_TRUE(fs::is_regular_file(out / "traces" / "cornell-pathtrace-16x8-a" / "head-trace.json"));
+    EXPECT_TRUE(
+        fs::is_regular_file(out / "traces" / "cornell-pathtrace-16x8-a" / "head-trace.json"));
     // Nothing outside the folder: no absolute or parent paths in the page's references.
     const std::string html = readAll(out / "index.html");
     EXPECT_EQ(html.find("http"), std::string::npos);
@@ -190,7 +206,8 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
                                                      {"cornell-hybrid-16x8-c", false}}));
 
     // Writing again replaces the report.
-    const Result again = runGlint("report --results " + (dir / "head").string() + " --out " + out.string());
+    const Result again =
+        runGlint("report --results " + (dir / "head").string() + " --out " + out.string());
     ASSERT_EQ(again.exitCode, 0) << again.err;
     EXPECT_TRUE(readData(out)["base"].is_null());
     fs::remove_all(dir);
@@ -200,21 +217,24 @@ TEST(Report, ComparesAgainstABaselineFile) {
     const fs::path dir = scratch();
     writeRun(dir / "head", "c2");
     writeConfig(dir / "head", "cornell-hybrid-16x8-b", "hybrid", {5.0, 5.2, 5.1}, 0.3, 1.0f);
-    const json summary = {{"median", 2.0}, {"min", 1.9}, {"max", 2.1}, {"samples", {1.9, 2.0, 2.1}}};
-    const json baseline = {
-        {"format", "glint-baseline-1"},
-        {"spec", "test"},
-        {"device_class", "cpu"},
-        {"provenance", {{"commit", "c1"}}},
-        {"configs",
-         {{"cornell-hybrid-16x8-b",
-           {{"exact", false}, {"frame_ms", summary}, {"passes", {{"main", summary}}},
-            {"metrics", {{"flip", 0.3}}}, {"image_hash", "x"}}}}}};
+    const json summary = {
+        {"median", 2.0}, {"min", 1.9}, {"max", 2.1}, {"samples", {1.9, 2.0, 2.1}}};
+    const json baseline = {{"format", "glint-baseline-1"},
+                           {"spec", "test"},
+                           {"device_class", "cpu"},
+                           {"provenance", {{"commit", "c1"}}},
+                           {"configs",
+                            {{"cornell-hybrid-16x8-b",
+                              {{"exact", false},
+                               {"frame_ms", summary},
+                               {"passes", {{"main", summary}}},
+                               {"metrics", {{"flip", 0.3}}},
+                               {"image_hash", "x"}}}}}};
     writeText(dir / "baselines" / "cpu" / "test.json", baseline.dump());
     const fs::path out = dir / "report";
-    const Result r = runGlint("report --results " + (dir / "head").string() + " --baseline " +
-                              (dir / "baselines" / "cpu" / "test.json").string() + " --out " +
-                              out.string());
+    const Result r =
+        runGlint("report --results " + (dir / "head").string() + " --baseline " +
+                 (dir / "baselines" / "cpu" / "test.json").string() + " --out " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json data = readData(out);
     EXPECT_EQ(data["base_kind"], "baseline");
@@ -251,7 +271,7 @@ TEST(Report, ReadsTheHistoryDatabase) {
     sqlite3_close(db);
     const fs::path out = dir / "report";
     const Result r = runGlint("report --results " + (dir / "head").string() + " --db " +
-                           dbPath.string() + " --out " + out.string());
+                              dbPath.string() + " --out " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json history = readData(out)["history"];
     ASSERT_TRUE(history["available"].get<bool>()) << history.dump();
@@ -312,7 +332,7 @@ TEST(Report, BadInputExitsTwoNamingTheFileAndWritesNothing) {
     }
     // An existing folder that is not a report is never replaced.
     const Result r = runGlint("report --results " + (dir / "good").string() + " --out " +
-                           (dir / "notreport").string());
+                              (dir / "notreport").string());
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_EQ(readAll(dir / "notreport" / "keep.txt"), "precious");
     // --base-results and --baseline exclude each other.

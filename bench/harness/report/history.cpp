@@ -15,7 +15,8 @@ namespace {
 
 // The history's schema belongs to `glint record`; the report reads it by shape rather than by a
 // fixed list of names, so it keeps working as columns are added:
-// - the runs table is the one with a `commit` (`git_commit`, `commit_hash`) column; its key is `id` or
+// - the runs table is the one with a `commit` (`git_commit`, `commit_hash`) column; its key is `id`
+// or
 //   `run_id` (else rowid); its date is the first column whose name holds "date" or "time";
 // - every other table with a run reference (`run_id` or `run`) and a configuration column (name
 //   holding "config") gives series: in long form when it has a text column `metric`, `name` or
@@ -125,8 +126,10 @@ json readHistory(const fs::path& path) {
                          ")");
     std::vector<std::string> tables;
     {
-        Statement s(db.handle, "SELECT name FROM sqlite_master WHERE type IN ('table','view') "
-                               "AND name NOT LIKE 'sqlite_%' ORDER BY name", path);
+        Statement s(db.handle,
+                    "SELECT name FROM sqlite_master WHERE type IN ('table','view') "
+                    "AND name NOT LIKE 'sqlite_%' ORDER BY name",
+                    path);
         while (s.step())
             tables.push_back(s.text(0));
     }
@@ -163,8 +166,8 @@ json readHistory(const fs::path& path) {
                     path);
         int order = 0;
         while (s.step()) {
-            json run = {{"key", s.text(0)}, {"commit", s.text(1)}, {"date", s.text(2)},
-                        {"order", order++}};
+            json run = {
+                {"key", s.text(0)}, {"commit", s.text(1)}, {"date", s.text(2)}, {"order", order++}};
             runs[s.text(0)] = run;
             commits.push_back(run);
         }
@@ -226,7 +229,8 @@ json readHistory(const fs::path& path) {
                               {"value", median},
                               {"samples", n}});
         }
-        series[keyPair] = {{"config", keyPair.first}, {"metric", keyPair.second}, {"points", points}};
+        series[keyPair] = {
+            {"config", keyPair.first}, {"metric", keyPair.second}, {"points", points}};
     }
     json out = json::array();
     for (auto& [keyPair, entry] : series) {

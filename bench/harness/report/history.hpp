@@ -2,7 +2,6 @@
 // History from the harness's SQLite database, as series per configuration and metric/pass.
 
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 namespace glint::report {

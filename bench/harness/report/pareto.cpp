@@ -20,8 +20,8 @@ std::vector<bool> paretoFrontier(const std::vector<CostError>& points) {
                 continue;
             const CostError& a = points[j];
             const CostError& b = points[i];
-            dominated = a.cost <= b.cost && a.error <= b.error &&
-                        (a.cost < b.cost || a.error < b.error);
+            dominated =
+                a.cost <= b.cost && a.error <= b.error && (a.cost < b.cost || a.error < b.error);
         }
         frontier[i] = !dominated;
     }

@@ -81,7 +81,8 @@ json side(const ConfigResult& config, const std::string& name, const fs::path& s
     const std::string id = r["id"];
     const fs::path img = fs::path("img") / id;
     json s;
-    const json timing = r.contains("timing") && r["timing"].is_object() ? r["timing"] : json::object();
+    const json timing =
+        r.contains("timing") && r["timing"].is_object() ? r["timing"] : json::object();
     const auto samples = [](const json& v) {
         std::vector<double> out;
         if (v.is_array())
@@ -103,8 +104,8 @@ json side(const ConfigResult& config, const std::string& name, const fs::path& s
     s["images"] = {
         {"preview", copyIfPresent(config.dir / "preview.png", stage, img / (name + ".png"))},
         {"flip", copyIfPresent(config.dir / "flip.png", stage, img / ("flip-" + name + ".png"))},
-        {"reference", copyIfPresent(config.dir / "reference.png", stage,
-                                    img / ("reference-" + name + ".png"))}};
+        {"reference",
+         copyIfPresent(config.dir / "reference.png", stage, img / ("reference-" + name + ".png"))}};
     s["trace"] = copyIfPresent(config.dir / "trace.json", stage,
                                fs::path("traces") / id / (name + "-trace.json"));
     return s;
@@ -167,8 +168,7 @@ json compare(const json& head, const json& base, bool exact) {
     json reasons = json::array();
     bool worse = false;
     bool better = false;
-    const auto timeChange = [&](const json& h, const json& b, const std::string& what,
-                                json& into) {
+    const auto timeChange = [&](const json& h, const json& b, const std::string& what, json& into) {
         const double hm = h["median"], bm = b["median"];
         const double ratio = bm > 0.0 ? hm / bm : NAN;
         into["ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
@@ -214,15 +214,15 @@ json compare(const json& head, const json& base, bool exact) {
         const double delta = deltas[name];
         char text[160];
         if (delta > step || delta < -step) {
-            std::snprintf(text, sizeof text, "%s %s by %+.5f", name,
-                          delta > 0 ? "worse" : "better", delta);
+            std::snprintf(text, sizeof text, "%s %s by %+.5f", name, delta > 0 ? "worse" : "better",
+                          delta);
             reasons.push_back(text);
             (delta > 0 ? worse : better) = true;
         }
     };
     if (deltas.contains("flip"))
-        qualityChange("flip", std::max(kFlipAbsolute,
-                                       kFlipRelative * base["metrics"]["flip"].get<double>()));
+        qualityChange(
+            "flip", std::max(kFlipAbsolute, kFlipRelative * base["metrics"]["flip"].get<double>()));
     if (deltas.contains("relmse"))
         qualityChange("relmse", kRelMseRelative * base["metrics"]["relmse"].get<double>());
     for (const char* bad : {"nan", "inf"})
@@ -328,8 +328,7 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
     json configs = json::array();
     for (const std::string& id : ids) {
         const ConfigResult* h = head.configs.count(id) ? &head.configs.at(id) : nullptr;
-        const ConfigResult* b =
-            base && base->configs.count(id) ? &base->configs.at(id) : nullptr;
+        const ConfigResult* b = base && base->configs.count(id) ? &base->configs.at(id) : nullptr;
         const json& r = h ? h->result : b->result;
         json entry;
         entry["id"] = id;
@@ -355,10 +354,9 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
             const json& broken = h && failed(*h) ? entry["head"] : entry["base"];
             entry["comparison"] = {
                 {"verdict", h && failed(*h) ? "failed" : "base failed"},
-                {"reasons", json::array({broken["error"].is_string() ? broken["error"]
-                                                                      : json("failed")})}};
-        }
-        else if (h && b)
+                {"reasons",
+                 json::array({broken["error"].is_string() ? broken["error"] : json("failed")})}};
+        } else if (h && b)
             entry["comparison"] = compare(entry["head"], entry["base"], exact);
         else
             entry["comparison"] = {{"verdict", h ? (base ? "new" : "head only") : "removed"},
@@ -397,7 +395,8 @@ fs::path writeReport(const ReportOptions& options) {
         const json data = buildReportData(options, stage);
         {
             std::ofstream js(stage / "data.js", std::ios::binary);
-            js << "// glint report data (glint-report-1), read by report.js.\nwindow.GLINT_REPORT = "
+            js << "// glint report data (glint-report-1), read by report.js.\nwindow.GLINT_REPORT "
+                  "= "
                << data.dump(-1, ' ', false, json::error_handler_t::replace) << ";\n";
             if (!js)
                 throw InputError((stage / "data.js").string() + ": cannot be written");

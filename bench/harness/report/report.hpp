@@ -6,19 +6,18 @@
 // report.css, lib/ (Chart.js and its licence), img/ and traces/ copied from the results.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace glint::report {
 
 struct ReportOptions {
-    std::filesystem::path results;                   // head results folder
-    std::optional<std::filesystem::path> base;       // base results folder or baseline folder
-    std::string baseKind = "base-results";           // "base-results" or "baseline"
-    std::optional<std::filesystem::path> historyDb;  // SQLite history
-    std::filesystem::path out;                       // report folder (replaced as a whole)
+    std::filesystem::path results;                  // head results folder
+    std::optional<std::filesystem::path> base;      // base results folder or baseline folder
+    std::string baseKind = "base-results";          // "base-results" or "baseline"
+    std::optional<std::filesystem::path> historyDb; // SQLite history
+    std::filesystem::path out;                      // report folder (replaced as a whole)
 };
 
 // Builds the report's data (what data.js holds) and copies images into `stage`.

@@ -83,7 +83,10 @@ json spread(const std::vector<double>& samples) {
     std::sort(sorted.begin(), sorted.end());
     const std::size_t n = sorted.size();
     const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-    return {{"median", median}, {"min", sorted.front()}, {"max", sorted.back()}, {"n", n},
+    return {{"median", median},
+            {"min", sorted.front()},
+            {"max", sorted.back()},
+            {"n", n},
             {"samples", samples}};
 }
 
@@ -151,17 +154,18 @@ ResultsFolder fromBaselineFile(const fs::path& file) {
         json passes = json::array();
         if (entry.contains("passes") && entry["passes"].is_object())
             for (const auto& [name, summary] : entry["passes"].items())
-                passes.push_back({{"name", name},
-                                  {"ms", samplesOf(file, summary, id + " pass " + name)}});
+                passes.push_back(
+                    {{"name", name}, {"ms", samplesOf(file, summary, id + " pass " + name)}});
         json settings = entry.value("settings", json::object());
-        json result = {{"id", id},
-                       {"exact", entry.value("exact", false)},
-                       {"settings", settings},
-                       {"timing",
-                        {{"frame_ms", samplesOf(file, entry.value("frame_ms", json()), id + " frame_ms")},
-                         {"passes", passes}}},
-                       {"metrics", entry.contains("metrics") ? entry["metrics"] : json(nullptr)},
-                       {"image_hash", entry.value("image_hash", json(nullptr))}};
+        json result = {
+            {"id", id},
+            {"exact", entry.value("exact", false)},
+            {"settings", settings},
+            {"timing",
+             {{"frame_ms", samplesOf(file, entry.value("frame_ms", json()), id + " frame_ms")},
+              {"passes", passes}}},
+            {"metrics", entry.contains("metrics") ? entry["metrics"] : json(nullptr)},
+            {"image_hash", entry.value("image_hash", json(nullptr))}};
         // The folder does not exist: nothing is copied from it.
         folder.configs.emplace(id, ConfigResult{file.parent_path() / ".no-images" / id, result});
     }

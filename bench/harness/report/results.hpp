@@ -4,11 +4,10 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace glint::report {
 
@@ -19,10 +18,10 @@ struct ConfigResult {
 
 struct ResultsFolder {
     std::filesystem::path dir;
-    nlohmann::json run;                         // run.json
+    nlohmann::json run;                          // run.json
     std::map<std::string, ConfigResult> configs; // finished configurations by id
-    std::vector<std::string> unfinished;        // config folders without result.json
-    std::optional<nlohmann::json> gate;         // gate.json when present
+    std::vector<std::string> unfinished;         // config folders without result.json
+    std::optional<nlohmann::json> gate;          // gate.json when present
 };
 
 ResultsFolder loadResults(const std::filesystem::path& dir);

@@ -407,7 +407,7 @@
   function renderQuality() {
     const s = section('quality');
     const card = el('div', { class: 'card' });
-    card.appendChild(el('p', { class: 'muted', text: 'Error against the reference over median frame time, head results. Path-tracer configurations of one scene and resolution are joined into its reference curve (more samples: more time, less error); the dashed line is the Pareto frontier of each scene and resolution (computed by glint report: no configuration is both faster and better).' }));
+    card.appendChild(el('p', { class: 'muted', text: 'Error against the reference over median frame time, head results. Path-tracer configurations of one scene and resolution are joined into its reference curve (more samples: more time, less error); the dashed staircase is the Pareto frontier of each scene and resolution, the lowest error reached within each frame time; its points are ringed (computed by glint report: no other configuration is at least as fast and as good).' }));
     const grid = el('div', { class: 'charts-grid' });
     card.appendChild(grid);
     let any = false;
@@ -429,7 +429,7 @@
           borderColor: color(gi + 1), backgroundColor: color(gi + 1, 0.8), pointRadius: 6 });
         const front = pts.filter(p => p.frontier).sort((a, b) => a.cost - b.cost);
         if (front.length) datasets.push({ label: 'Pareto frontier · ' + g, data: front.map(p => ({ x: p.cost, y: p.error, id: p.id })), showLine: true,
-          stepped: 'before', borderDash: [6, 4], borderColor: '#1d2330', backgroundColor: 'rgba(0,0,0,0)', pointRadius: 9, pointStyle: 'circle', borderWidth: 1.5 });
+          stepped: 'after', borderDash: [6, 4], borderColor: '#1d2330', backgroundColor: 'rgba(0,0,0,0)', pointRadius: 9, pointStyle: 'circle', borderWidth: 1.5 });
         gi += 2;
       }
       const costs = q.points.map(p => p.cost).filter(v => v > 0), errors = q.points.map(p => p.error).filter(v => v > 0);
