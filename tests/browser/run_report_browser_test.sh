@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The report's browser test (CTest report_browser, label gpu):
 #   run_report_browser_test.sh GLINT ARTIFACTS
-# sweeps a tiny spec (report_sweep.json: cornell, 64x36, path tracer at three sample counts,
-# scored against a 64x36 Embree reference rendered here) twice, as base and head; records both
-# into a SQLite history; gates head against base (gate.json); writes the report and checks it in
-# headless Chromium (report_browser_test.js). Leaves ARTIFACTS/report/ and ARTIFACTS/report.png.
+# sweeps a tiny spec (report_sweep.json: cornell, 64x36, the hybrid frame and the path tracer at
+# three sample counts, scored against a 64x36 Embree reference rendered here) twice, as base and
+# head; records both into a SQLite history; gates head against base (gate.json); writes the
+# report and checks it in headless Chromium (report_browser_test.js). Leaves ARTIFACTS/report/ and ARTIFACTS/report.png.
 set -euo pipefail
 glint=$1
 artifacts=$2
