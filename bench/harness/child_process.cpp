@@ -32,7 +32,8 @@ int openInstructionCounter(pid_t pid) {
 
 } // namespace
 
-ChildResult runChild(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+ChildResult runChild(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                     const std::vector<std::string>& environment) {
     ChildResult result;
     std::vector<char*> args;
     for (const std::string& a : argv)
@@ -66,6 +67,8 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::filesystem
             dup2(null, STDIN_FILENO);
             close(null);
         }
+        for (const std::string& entry : environment)
+            putenv(const_cast<char*>(entry.c_str()));
         execv(args[0], args.data());
         const std::string message =
             std::string("cannot run ") + args[0] + ": " + std::strerror(errno) + "\n";

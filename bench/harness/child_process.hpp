@@ -16,8 +16,10 @@ struct ChildResult {
     std::optional<double> instructions; // none where perf events are not allowed
 };
 
-// argv[0] is the program path. stdout and stderr go to `log` (truncated first).
-ChildResult runChild(const std::vector<std::string>& argv, const std::filesystem::path& log);
+// argv[0] is the program path. stdout and stderr go to `log` (truncated first). `environment`
+// entries ("NAME=value") are added to the inherited environment.
+ChildResult runChild(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                     const std::vector<std::string>& environment = {});
 
 // The path of the running executable (/proc/self/exe resolved).
 std::filesystem::path selfExecutable();

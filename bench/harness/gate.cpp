@@ -11,8 +11,9 @@ namespace glint::harness {
 using nlohmann::json;
 
 std::map<std::string, QualityTolerance> GateOptions::defaultTolerances() {
-    return {{"flip", {0.005, 0.05}}, {"flip_hdr", {0.005, 0.05}}, {"relmse", {1e-4, 0.10}},
-            {"psnr", {0.5, 0.0}},    {"ssim", {0.01, 0.0}},       {"welch_reject", {0.02, 0.5}}};
+    return {{"flip", {0.005, 0.05}},      {"flip_hdr", {0.005, 0.05}}, {"relmse", {1e-4, 0.10}},
+            {"psnr", {0.5, 0.0}},         {"ssim", {0.01, 0.0}},       {"mean_bias", {0.01, 0.0}},
+            {"welch_reject", {0.02, 0.5}}};
 }
 
 const char* toString(Verdict verdict) {
@@ -78,6 +79,10 @@ Comparison compareTiming(const std::vector<double>& base, const std::vector<doub
     }
     c.base = median(base);
     c.head = median(head);
+    if (std::max(c.base, c.head) < options.minMs) {
+        c.note = "below the timing floor (--min-ms)";
+        return c;
+    }
     const RatioInterval interval = bootstrapMedianRatio(base, head, options.confidence);
     c.ratio = interval.ratio;
     c.low = interval.low;
@@ -179,7 +184,10 @@ void compareQuality(const ConfigSamples& base, const ConfigSamples& head,
         const auto tolerance = options.tolerances.contains(metric) ? options.tolerances.at(metric)
                                                                    : QualityTolerance{0.0, 0.05};
         c.threshold = std::max(tolerance.absolute, tolerance.relative * std::abs(c.base));
-        const double worse = lowerIsBetter(metric) ? c.head - c.base : c.base - c.head;
+        // mean_bias is signed: its size is what matters.
+        const double worse = metric == "mean_bias"   ? std::abs(c.head) - std::abs(c.base)
+                             : lowerIsBetter(metric) ? c.head - c.base
+                                                     : c.base - c.head;
         c.ratio = c.base != 0.0 ? c.head / c.base : 1.0;
         c.low = c.high = c.ratio;
         c.verdict = worse > c.threshold ? Verdict::Regression : Verdict::Pass;

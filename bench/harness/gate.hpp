@@ -52,6 +52,7 @@ struct GateOptions {
     double alpha = 0.01;                            // Mann-Whitney U significance
     double confidence = 0.99;                       // bootstrap interval
     int minSamples = 3;                             // fewer timing samples: unknown
+    double minMs = 0.5; // passes faster than this on both sides are not gated (timer noise)
     std::vector<std::string> metrics = {"flip", "relmse"};
     std::map<std::string, QualityTolerance> tolerances = defaultTolerances();
     bool compareCountsOfProcess = false; // process/instructions includes driver start-up noise

@@ -132,7 +132,8 @@ ConfigResult configResultFromJson(const json& j) {
                 r.counts[pass + "/" + counter] = values.get<std::vector<double>>();
     if (j.contains("metrics") && j["metrics"].is_object())
         r.metrics = j["metrics"];
-    r.imageHash = j.value("image_hash", "");
+    if (j.contains("image_hash") && j["image_hash"].is_string())
+        r.imageHash = j["image_hash"].get<std::string>();
     return r;
 }
 

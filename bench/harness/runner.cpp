@@ -177,7 +177,7 @@ ChildResult runRepetition(const RenderTarget& target, const SweepConfig& config,
     }
     const auto device = deviceArguments(target);
     args.insert(args.end(), device.begin(), device.end());
-    const ChildResult result = runChild(args, dir / "render.log");
+    const ChildResult result = runChild(args, dir / "render.log", target.environment);
     json record = {{"exit_code", result.exitCode}, {"wall_s", result.wallSeconds}};
     record["instructions"] = result.instructions ? json(*result.instructions) : json();
     if (result.exitCode != 0)

@@ -18,8 +18,9 @@ namespace glint::harness {
 
 // The binary that renders and the device it renders on.
 struct RenderTarget {
-    std::filesystem::path binary; // a glint executable
-    int device = -1;              // -1: the binary's default choice
+    std::filesystem::path binary;         // a glint executable
+    int device = -1;                      // -1: the binary's default choice
+    std::vector<std::string> environment; // "NAME=value" for its renders (test hooks)
 };
 
 // Provenance of `target`: its build (from `--version`) and device (from `devices --json`).

@@ -4,6 +4,7 @@
 #include "image/colormap.hpp"
 #include "image/compare.hpp"
 #include "image/image_io.hpp"
+#include "image/metrics.hpp"
 
 #include <cmath>
 
@@ -16,6 +17,26 @@ namespace {
 
 json finiteOrNull(double value) {
     return std::isfinite(value) ? json(value) : json();
+}
+
+// mean(test R+G+B) / mean(reference R+G+B) - 1 over the pixels finite in both: a global
+// brightness bias, which noise averages out of (a few samples per pixel suffice to see 1%).
+double meanBias(const image::Image& test, const image::Image& reference) {
+    const auto t = image::rgbChannelIndices(test);
+    const auto r = image::rgbChannelIndices(reference);
+    double sumTest = 0.0, sumReference = 0.0;
+    for (std::size_t p = 0; p < test.pixelCount() && p < reference.pixelCount(); ++p) {
+        double a = 0.0, b = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            a += test.pixels[p * test.channels.size() + static_cast<std::size_t>(t[c])];
+            b += reference.pixels[p * reference.channels.size() + static_cast<std::size_t>(r[c])];
+        }
+        if (std::isfinite(a) && std::isfinite(b)) {
+            sumTest += a;
+            sumReference += b;
+        }
+    }
+    return sumReference > 0.0 ? sumTest / sumReference - 1.0 : std::nan("");
 }
 
 } // namespace
@@ -36,6 +57,7 @@ json scoreAgainstReference(const image::Image& test, const image::Image& referen
     metrics["psnr"] = finiteOrNull(hdr.psnr);
     metrics["ssim"] = finiteOrNull(hdr.ssim);
     metrics["welch_reject"] = hdr.welch ? json(hdr.welch->rejectFraction()) : json();
+    metrics["mean_bias"] = finiteOrNull(meanBias(test, reference));
 
     image::writePreviewPng(reference, dir / "reference.png");
     const image::Image testLdr = image::readImage(dir / "preview.png");

@@ -489,8 +489,8 @@ GroupFields inherit(const json& top, const json& group, const std::string& prefi
 } // namespace
 
 const std::vector<std::string>& knownMetrics() {
-    static const std::vector<std::string> metrics = {"flip", "flip_hdr", "relmse",
-                                                     "psnr", "ssim",     "welch_reject"};
+    static const std::vector<std::string> metrics = {"flip", "flip_hdr",     "relmse",   "psnr",
+                                                     "ssim", "welch_reject", "mean_bias"};
     return metrics;
 }
 

@@ -19,8 +19,8 @@ struct GateArguments {
     std::string baseline, results;
     std::string baseBinary, headBinary, spec, out, filter;
     int repetitions = 0, step = 2, maxRepetitions = 12, device = -1;
-    double threshold = 5.0, countThreshold = 1.0, alpha = 0.01, confidence = 0.99;
-    std::vector<std::string> passThresholds, metrics, tolerances;
+    double threshold = 5.0, countThreshold = 1.0, alpha = 0.01, confidence = 0.99, minMs = 0.5;
+    std::vector<std::string> passThresholds, metrics, tolerances, headEnvironment;
     std::string json, junit, markdown;
     bool strict = false, all = false, instructions = false;
 };
@@ -51,6 +51,7 @@ harness::GateOptions gateOptions(const GateArguments& args,
     options.countThresholdPct = args.countThreshold;
     options.alpha = args.alpha;
     options.confidence = args.confidence;
+    options.minMs = args.minMs;
     options.compareCountsOfProcess = args.instructions;
     for (const std::string& text : args.passThresholds) {
         const auto [pass, value] = splitAssignment(text, "--pass-threshold");
@@ -107,7 +108,8 @@ void runGateCommand(const GateArguments& args) {
         const harness::SweepSpec spec = harness::loadSweepSpec(args.spec, defaultSettings());
         harness::AbOptions options;
         options.base = {std::filesystem::absolute(args.baseBinary), args.device};
-        options.head = {std::filesystem::absolute(args.headBinary), args.device};
+        options.head = {std::filesystem::absolute(args.headBinary), args.device,
+                        args.headEnvironment};
         options.out = args.out;
         options.filter = args.filter;
         options.repetitions = args.repetitions;
@@ -151,6 +153,9 @@ void registerGateCommand(CLI::App& app) {
                      "A/B mode: cap of repetitions per side")
         ->capture_default_str();
     command->add_option("--device", args->device, "A/B mode: Vulkan device index");
+    command->add_option("--head-env", args->headEnvironment,
+                        "A/B mode: NAME=value set for the head's renders only (e.g. the "
+                        "GLINT_INJECT_WORK test hook; repeatable)");
     command->add_option("--threshold", args->threshold, "timing effect threshold, percent")
         ->capture_default_str();
     command->add_option("--pass-threshold", args->passThresholds,
@@ -161,6 +166,10 @@ void registerGateCommand(CLI::App& app) {
         ->capture_default_str();
     command->add_flag("--instructions", args->instructions,
                       "also gate on the instructions the render process retired");
+    command
+        ->add_option("--min-ms", args->minMs,
+                     "passes faster than this (ms) on both sides are not timed by the gate")
+        ->capture_default_str();
     command->add_option("--alpha", args->alpha, "Mann-Whitney U significance level")
         ->capture_default_str();
     command->add_option("--confidence", args->confidence, "bootstrap interval confidence")

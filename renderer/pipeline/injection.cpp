@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 
 namespace glint {
@@ -30,21 +31,20 @@ struct WorkInjection::Gpu {
 
     explicit Gpu(gpu::Context& context)
         : pipeline(context, pipeline_injection_spin_comp,
-                   {.bindings = {vk::DescriptorType::eStorageBuffer},
-                    .pushConstantBytes = sizeof(std::uint32_t)})
-        , sink(context, 16, vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUse::DeviceLocal) {}
+                   {.bindings = {vk::DescriptorType::eStorageBuffer}})
+        , sink(context, 8 * sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer,
+               gpu::MemoryUse::DeviceLocal) {}
 
-    void dispatch(vk::CommandBuffer cmd, std::uint32_t iterations) const {
-        // The previous spin's write to the sink must land before this one reads it.
+    // `groups` workgroups of fixed work each: the amount of work scales with `groups`.
+    void dispatch(vk::CommandBuffer cmd, std::uint32_t groups) const {
+        // The previous spin's write to the sink must land before this one writes it again.
         const vk::MemoryBarrier2 barrier(
             vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite,
-            vk::PipelineStageFlagBits2::eComputeShader,
-            vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
+            vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
         cmd.pipelineBarrier2(vk::DependencyInfo({}, barrier));
         pipeline.bind(cmd);
         pipeline.pushDescriptors(cmd, gpu::DescriptorWrites().storageBuffer(0, sink.handle()));
-        pipeline.pushConstants(cmd, iterations);
-        cmd.dispatch(1, 1, 1);
+        cmd.dispatch(groups, 1, 1);
     }
 };
 
@@ -60,10 +60,10 @@ WorkInjection::WorkInjection(gpu::Context& context) {
     const double microseconds = parseNumber(text.substr(colon + 1), "GLINT_INJECT_WORK");
     gpu_ = std::make_unique<Gpu>(context);
 
-    // Seconds for `iterations`, the best of three (the least disturbed by other load).
+    // Seconds for `groups`, the best of five (the least disturbed by other load).
     const auto timed = [&](std::uint32_t iterations) {
         double best = 1e30;
-        for (int i = 0; i < 3; ++i) {
+        for (int i = 0; i < 5; ++i) {
             const auto start = std::chrono::steady_clock::now();
             context.submitAndWait([&](vk::CommandBuffer cmd) { gpu_->dispatch(cmd, iterations); });
             best = std::min(
@@ -72,12 +72,15 @@ WorkInjection::WorkInjection(gpu::Context& context) {
         }
         return best;
     };
-    constexpr std::uint32_t kShort = 1u << 18, kLong = 1u << 21;
-    timed(kShort); // the first dispatch compiles the shader
+    constexpr std::uint32_t kShort = 16, kLong = 256; // workgroups
+    timed(kShort);                                    // the first dispatch compiles the shader
+    const double longSeconds = timed(kLong), shortSeconds = timed(kShort);
     const double perIteration =
-        std::max((timed(kLong) - timed(kShort)) / double(kLong - kShort), 1e-12);
+        std::max((longSeconds - shortSeconds) / double(kLong - kShort), 1e-12);
     iterations_ =
-        static_cast<std::uint32_t>(std::clamp(microseconds * 1e-6 / perIteration, 1.0, 4.0e9));
+        static_cast<std::uint32_t>(std::clamp(microseconds * 1e-6 / perIteration, 1.0, 1.0e7));
+    std::fprintf(stderr, "GLINT_INJECT_WORK: %u workgroups of %.1f us in pass %s\n", iterations_,
+                 perIteration * 1e6, pass_.c_str());
 }
 
 WorkInjection::~WorkInjection() = default;

@@ -2,9 +2,10 @@
 // Test hooks that let the regression gate be validated against known changes (see
 // bench/harness/README.md). Both are off unless their environment variable is set.
 //   GLINT_INJECT_WORK=<pass>:<microseconds>  adds a busy compute dispatch of about that many
-//       microseconds inside <pass>'s timing scope, every frame. The dispatch is one invocation
-//       spinning a xorshift chain; its iteration count is calibrated at start-up from two timed
-//       dispatches (the difference cancels the submission overhead).
+//       microseconds inside <pass>'s timing scope, every frame. The dispatch is N workgroups
+//       that each spin a fixed chain of dependent floating-point steps; N is calibrated at
+//       start-up from two timed dispatches (their difference cancels the submission overhead)
+//       and printed on stderr.
 //   GLINT_INJECT_BIAS=<factor>  multiplies the R, G and B of the output image by <factor>
 //       (e.g. 1.03: everything 3% too bright).
 // A malformed value is an InputError naming the variable.
@@ -29,7 +30,7 @@ public:
     void record(vk::CommandBuffer cmd, const std::string& pass) const;
 
     bool active() const { return iterations_ > 0; }
-    std::uint32_t iterations() const { return iterations_; }
+    std::uint32_t workgroups() const { return iterations_; }
 
 private:
     struct Gpu;

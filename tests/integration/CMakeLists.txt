@@ -7,3 +7,10 @@ target_link_libraries(cli_tests PRIVATE glint_image GTest::gtest_main glint_warn
 add_dependencies(cli_tests glint)
 gtest_discover_tests(cli_tests PROPERTIES LABELS gpu DISCOVERY_MODE PRE_TEST)
 include(report_test.cmake)
+# The harness subcommands end to end on tiny sweeps (bench/harness).
+add_executable(harness_cli_tests harness_test.cpp)
+target_compile_definitions(harness_cli_tests PRIVATE GLINT_EXECUTABLE="$<TARGET_FILE:glint>"
+                                                    GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(harness_cli_tests PRIVATE glint_image GTest::gtest_main glint_warnings)
+add_dependencies(harness_cli_tests glint)
+gtest_discover_tests(harness_cli_tests PROPERTIES LABELS gpu DISCOVERY_MODE PRE_TEST)

@@ -164,3 +164,16 @@ TEST(DeviceClass, ComesFromDeviceAndDriver) {
 
 } // namespace
 } // namespace glint::harness
+
+namespace glint::harness {
+namespace {
+
+TEST(GateTiming, PassesBelowTheTimingFloorAreNotGated) {
+    const GateOptions options; // floor 0.5 ms
+    const Comparison tiny = compareTiming({0.10, 0.11, 0.10}, {0.30, 0.31, 0.30}, 5.0, options);
+    EXPECT_EQ(tiny.verdict, Verdict::Pass);
+    EXPECT_NE(tiny.note.find("floor"), std::string::npos);
+}
+
+} // namespace
+} // namespace glint::harness

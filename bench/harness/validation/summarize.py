@@ -1,0 +1,58 @@
+"""Summarises run_validation.sh's gate reports into the power / false-alarm table (Markdown)."""
+import glob
+import json
+import os
+import re
+import sys
+
+out = sys.argv[1]
+
+
+def verdicts(path, kinds, metric=None):
+    report = json.load(open(path))
+    return [c["verdict"] for c in report["comparisons"]
+            if c["kind"] in kinds and (metric is None or c["metric"] == metric)]
+
+
+def repetitions(path):
+    report = json.load(open(path))
+    counts = [c["head_samples"] for c in report["comparisons"] if c["kind"] == "time"]
+    return max(counts) if counts else 0
+
+
+rows = []
+for level in ["0", "5", "10", "20"]:
+    files = sorted(glob.glob(os.path.join(out, f"time-{level}-*.json")))
+    if not files:
+        continue
+    caught = unknown = any_regression = 0
+    reps = []
+    for f in files:
+        v = verdicts(f, {"time"}, "pathtrace")
+        caught += "regression" in v
+        unknown += "unknown" in v
+        any_regression += "regression" in verdicts(f, {"time", "count", "quality", "image",
+                                                         "values"})
+        reps.append(repetitions(f))
+    n = len(files)
+    label = "A/A (no change)" if level == "0" else f"pathtrace +{level}%"
+    rate = any_regression if level == "0" else caught
+    what = "false alarms" if level == "0" else "power"
+    rows.append(f"| {label} | {n} | {rate}/{n} = {100.0 * rate / n:.0f}% {what} | "
+                f"{unknown} | {sum(reps) / n:.1f} |")
+
+for bias in ["1.00", "1.03"]:
+    files = sorted(glob.glob(os.path.join(out, f"quality-{bias}-*.json")))
+    if not files:
+        continue
+    flagged = sum("regression" in verdicts(f, {"quality", "values", "image"}) for f in files)
+    n = len(files)
+    label = "quality A/A (other seed)" if bias == "1.00" else "image 3% too bright"
+    what = "false alarms" if bias == "1.00" else "power"
+    rows.append(f"| {label} | {n} | {flagged}/{n} = {100.0 * flagged / n:.0f}% {what} | - | 1 |")
+
+pass_ms = open(os.path.join(out, "pass_ms.txt")).read().strip()
+print(f"Base: {pass_ms}\n")
+print("| change | trials | verdict rate | unknown | repetitions per side (mean) |")
+print("|---|---|---|---|---|")
+print("\n".join(rows))
