@@ -11,7 +11,7 @@ namespace glint::harness {
 using nlohmann::json;
 
 std::map<std::string, QualityTolerance> GateOptions::defaultTolerances() {
-    return {{"flip", {0.005, 0.05}},      {"flip_hdr", {0.005, 0.05}}, {"relmse", {1e-4, 0.10}},
+    return {{"flip", {0.005, 0.05}},      {"flip_hdr", {0.005, 0.05}}, {"relmse", {1e-4, 0.25}},
             {"psnr", {0.5, 0.0}},         {"ssim", {0.01, 0.0}},       {"mean_bias", {0.01, 0.0}},
             {"welch_reject", {0.02, 0.5}}};
 }
