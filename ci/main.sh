@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# The main job from a fresh machine: installs packages, builds glint, renders the default scene
-# (picapica) with the GPU path tracer on the default device (lavapipe here) and scores it against
-# the committed Embree reference. Writes to out/ (or the directory given as the first argument):
-# the image and its preview, per-pass timings, a Perfetto trace, the comparison and a FLIP map.
+# The main job from a fresh machine: installs packages, builds glint, runs the default sweep
+# (scenes/sweeps/ci.json: the hybrid frame on every built-in scene, its shadow/AO variants and the
+# GPU path tracer) on the default device (lavapipe here), scores every image against the
+# committed Embree references, records the run in a SQLite history, gates it against the
+# committed baseline of this device class when there is one, and writes the report. Output goes
+# to out/ (or the directory given as the first argument); the last line is the report's
+# index.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out}
-scene=picapica
-width=320
-height=180
+spec=scenes/sweeps/ci.json
 
 bash ci/setup.sh
 cmake --preset release
@@ -16,12 +17,16 @@ cmake --build --preset release --target glint
 mkdir -p "$out"
 glint=build/release/renderer/cli/glint
 "$glint" devices
-"$glint" render --scene "$scene" --mode pathtrace --width "$width" --height "$height" \
-  --frames 16 --warmup 1 --set pathtrace.spp_per_frame=1 \
-  --out "$out/render.exr" --preview "$out/render.png" \
-  --timings "$out/timings.json" --trace "$out/trace.json"
-"$glint" compare "baselines/references/${scene}_${width}x${height}.exr" "$out/render.exr" \
-  --heatmap "$out/flip.png"
-"$glint" compare "baselines/references/${scene}_${width}x${height}.exr" "$out/render.exr" \
-  --json > "$out/compare.json.tmp" && mv "$out/compare.json.tmp" "$out/compare.json"
-echo "wrote $out/: render.exr render.png timings.json trace.json compare.json flip.png"
+# A rerun continues the same commit's results; results of another build are kept aside.
+results="$out/results-$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+"$glint" sweep --spec "$spec" --out "$results" --resume
+"$glint" record "$results" --db "$out/history.sqlite"
+baseline=()
+if compgen -G "baselines/*/ci.json" > /dev/null; then
+  # Exit 1 is a regression: reported, not a failure of the job.
+  "$glint" gate --baseline baselines --results "$results" --json "$results/gate.json" ||
+    [[ $? -eq 1 ]]
+  baseline=(--baseline baselines)
+fi
+"$glint" report --results "$results" "${baseline[@]}" --db "$out/history.sqlite" \
+  --out "$out/report"
