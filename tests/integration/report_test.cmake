@@ -1,5 +1,6 @@
-# `glint report`: data and files on synthetic results (label unit: no GPU), and the page in
-# headless Chromium on a small rendered sweep (label gpu). The browser test keeps its screenshot
+# `glint report`: data and files on synthetic results, and the page in headless Chromium on a
+# small rendered sweep. Both run the glint executable, which the unit-only (ASan) build does not
+# build, so both carry the label of the executable's tests, gpu. The browser test keeps its screenshot
 # at <build>/artifacts/report/report.png and the report it checked at <build>/artifacts/report/report/.
 find_package(SQLite3 REQUIRED)
 add_executable(report_tests report_test.cpp)
@@ -7,7 +8,7 @@ target_compile_definitions(report_tests PRIVATE GLINT_EXECUTABLE="$<TARGET_FILE:
 target_link_libraries(report_tests PRIVATE glint_report glint_image SQLite::SQLite3 GTest::gtest_main
                       glint_warnings)
 add_dependencies(report_tests glint)
-gtest_discover_tests(report_tests PROPERTIES LABELS unit DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(report_tests PROPERTIES LABELS gpu DISCOVERY_MODE PRE_TEST)
 
 find_program(GLINT_CHROMIUM chromium)
 find_program(GLINT_NODE node)
