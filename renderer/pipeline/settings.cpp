@@ -136,18 +136,29 @@ nlohmann::json Settings::toJson() const {
 }
 
 std::string Settings::describe() const {
+    // Columns as wide as their widest entry plus two spaces, so long keys never run together.
+    struct Row {
+        std::string name, type, value, range, description;
+    };
+    std::vector<Row> rows = {{"name", "type", "default", "range", "description"}};
+    for (const SettingDefinition& d : definitions_)
+        rows.push_back({d.name, typeName(d.type), formatValue(d, d.defaultValue),
+                        d.type == SettingType::Choice ? choiceList(d)
+                                                      : "[" + formatValue(d, d.minimum) + ", " +
+                                                            formatValue(d, d.maximum) + "]",
+                        d.description});
+    std::size_t widths[4] = {0, 0, 0, 0};
+    for (const Row& row : rows) {
+        const std::string* cells[4] = {&row.name, &row.type, &row.value, &row.range};
+        for (int c = 0; c < 4; ++c)
+            widths[c] = std::max(widths[c], cells[c]->size() + 2);
+    }
     std::ostringstream out;
-    out << std::left << std::setw(28) << "name" << std::setw(7) << "type" << std::setw(10)
-        << "default" << std::setw(20) << "range"
-        << "description\n";
-    for (const SettingDefinition& d : definitions_) {
-        const std::string range =
-            d.type == SettingType::Choice
-                ? choiceList(d)
-                : "[" + formatValue(d, d.minimum) + ", " + formatValue(d, d.maximum) + "]";
-        out << std::left << std::setw(28) << d.name << std::setw(7) << typeName(d.type)
-            << std::setw(10) << formatValue(d, d.defaultValue) << std::setw(20) << range
-            << d.description << "\n";
+    for (const Row& row : rows) {
+        const std::string* cells[4] = {&row.name, &row.type, &row.value, &row.range};
+        for (int c = 0; c < 4; ++c)
+            out << std::left << std::setw(static_cast<int>(widths[c])) << *cells[c];
+        out << row.description << "\n";
     }
     return out.str();
 }
