@@ -213,11 +213,20 @@ Context::Context(const ContextOptions& options)
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
     const std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    const vk::PhysicalDeviceFeatures available = physical_.getFeatures();
+    pipelineStatistics_ = available.pipelineStatisticsQuery;
+    // Stores in vertex and fragment stages: their shaders declare the scene's ray counters.
+    vk::PhysicalDeviceFeatures core;
+    core.setPipelineStatisticsQuery(available.pipelineStatisticsQuery)
+        .setVertexPipelineStoresAndAtomics(available.vertexPipelineStoresAndAtomics)
+        .setFragmentStoresAndAtomics(available.fragmentStoresAndAtomics);
     vk::StructureChain<vk::DeviceCreateInfo, vk::PhysicalDeviceVulkan12Features,
                        vk::PhysicalDeviceVulkan13Features>
         chain;
-    chain.get<vk::DeviceCreateInfo>().setQueueCreateInfos(queueInfo).setPEnabledExtensionNames(
-        extensions);
+    chain.get<vk::DeviceCreateInfo>()
+        .setQueueCreateInfos(queueInfo)
+        .setPEnabledExtensionNames(extensions)
+        .setPEnabledFeatures(&core);
     chain.get<vk::PhysicalDeviceVulkan12Features>().setHostQueryReset(true).setScalarBlockLayout(
         true);
     // maintenance4 is mandatory in Vulkan 1.3 and lets SPIR-V 1.6 shaders use LocalSizeId.

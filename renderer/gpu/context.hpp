@@ -61,6 +61,8 @@ public:
     const DeviceInfo& info() const { return info_; }
     const vk::PhysicalDeviceLimits& limits() const { return limits_; }
     std::uint32_t timestampValidBits() const { return timestampValidBits_; }
+    // Pipeline statistics queries (a core feature, enabled when the device has it).
+    bool pipelineStatistics() const { return pipelineStatistics_; }
 
     bool validationEnabled() const { return validation_; }
     ValidationCounts validationCounts() const;
@@ -84,6 +86,7 @@ private:
     vk::PhysicalDeviceLimits limits_;
     std::uint32_t queueFamily_ = 0;
     std::uint32_t timestampValidBits_ = 0;
+    bool pipelineStatistics_ = false;
     vk::raii::Device device_{nullptr};
     vk::raii::Queue queue_{nullptr};
     vk::raii::CommandPool commandPool_{nullptr};

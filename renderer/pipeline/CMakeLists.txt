@@ -11,7 +11,8 @@ add_library(glint_frame_resources STATIC frame_resources.cpp)
 target_link_libraries(glint_frame_resources PUBLIC glint_gpu_scene glint_pipeline_settings
                       glint_image PRIVATE glint_warnings)
 
-add_library(glint_pipeline STATIC frame_loop.cpp pass_registry.cpp timings_report.cpp)
+add_library(glint_pipeline STATIC frame_loop.cpp pass_counters.cpp pass_registry.cpp
+                                  timings_report.cpp)
 target_link_libraries(glint_pipeline PUBLIC glint_passes glint_gpu_scene glint_gpu glint_image
                       glint_pipeline_settings PRIVATE glint_warnings)
 # Test hooks that validate the regression gate (GLINT_INJECT_WORK, GLINT_INJECT_BIAS).

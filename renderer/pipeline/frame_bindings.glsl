@@ -1,6 +1,6 @@
-// What every hybrid compute pass binds first: the scene (bindings 0..10, see
-// gpu_scene_bindings.glsl) and the frame constants (binding 11). A pass's own bindings start at
-// 12 (FrameResources::kFirstPassBinding).
+// What every hybrid compute pass binds first: the scene (bindings 0..11, see
+// gpu_scene_bindings.glsl) and the frame constants (binding 12). A pass's own bindings start at
+// GLINT_PASS_BINDING (FrameResources::kFirstPassBinding).
 #ifndef GLINT_PIPELINE_FRAME_BINDINGS_GLSL
 #define GLINT_PIPELINE_FRAME_BINDINGS_GLSL
 
@@ -8,7 +8,9 @@
 #include "pipeline/gpu_scene_bindings.glsl"
 #include "shading/camera.glsl"
 
-layout(binding = 11, std430) readonly buffer Frame { FrameConstants frame; };
+#define GLINT_PASS_BINDING 13
+
+layout(binding = 12, std430) readonly buffer Frame { FrameConstants frame; };
 
 ivec2 frameSize() { return ivec2(frame.frame.zw); }
 

@@ -140,6 +140,7 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
     const std::uint32_t inFlight = std::max(1u, options.framesInFlight);
     const std::uint32_t total = options.warmupFrames + options.frames;
     gpu::GpuProfiler profiler(gpu_, inFlight);
+    PassCounters counters(gpu_, inFlight, passNames(), scene_.get());
     const WorkInjection injection(gpu_); // GLINT_INJECT_WORK test hook (pipeline/injection.hpp)
     vk::raii::CommandBuffers commandBuffers(
         gpu_.device(), vk::CommandBufferAllocateInfo(*gpu_.commandPool(),
@@ -158,6 +159,7 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
             throw std::runtime_error("waiting for a frame's fence failed");
         gpu_.device().resetFences(*fences[slot]);
         timings.frames.push_back(profiler.collect(*pending[slot]));
+        timings.counts.push_back(counters.collect(slot));
         pending[slot].reset();
     };
 
@@ -171,13 +173,20 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
         cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
         profiler.beginFrame(cmd, frame);
         beginFrame(cmd, frame);
+        counters.beginFrame(cmd, slot);
         PassContext context{gpu_, cmd, resources_, settings_, frame, profiler};
-        for (const auto& [name, pass] : passes_) {
-            gpu::GpuProfiler::Scope scope(profiler, cmd, name);
-            pass->record(context);
-            injection.record(cmd, name);
+        for (std::uint32_t p = 0; p < passes_.size(); ++p) {
+            const auto& [name, pass] = passes_[p];
+            counters.beginPass(cmd, slot, p);
+            {
+                gpu::GpuProfiler::Scope scope(profiler, cmd, name);
+                pass->record(context);
+                injection.record(cmd, name);
+            }
+            counters.endPass(cmd, slot, p);
         }
         profiler.endFrame(cmd);
+        counters.endFrame(cmd);
         cmd.end();
         gpu_.queue().submit(vk::SubmitInfo({}, {}, cmd), *fences[slot]);
         pending[slot] = frame;

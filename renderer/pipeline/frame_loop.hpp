@@ -5,6 +5,7 @@
 #include "image/image.hpp"
 #include "pipeline/gpu_scene.hpp"
 #include "pipeline/pass.hpp"
+#include "pipeline/pass_counters.hpp"
 
 #include <optional>
 #include <vector>
@@ -19,6 +20,7 @@ struct FrameLoopOptions {
 
 struct RunTimings {
     std::vector<gpu::FrameTimings> frames; // every frame, warm-up frames first
+    std::vector<FrameCounts> counts;       // per frame, as `frames`
     std::uint32_t warmupFrames = 0;
     double wallMs = 0.0; // host wall-clock time of the whole run, first record to last fence
 };

@@ -19,7 +19,11 @@ template <typename T> gpu::Buffer upload(gpu::Context& gpu, const std::vector<T>
 } // namespace
 
 GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
-    : scene_(scene) {
+    : scene_(scene)
+    , rayCounters_(gpu, 4 * sizeof(std::uint32_t),
+                   vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferSrc |
+                       vk::BufferUsageFlagBits::eTransferDst,
+                   gpu::MemoryUse::DeviceLocal) {
     const accel::WorldTriangles triangles = accel::flattenTriangles(scene);
     const accel::GpuBvh bvh = accel::buildBvh(triangles);
     bvhStats_ = bvh.stats;
@@ -50,6 +54,8 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
 void GpuScene::bind(gpu::DescriptorWrites& writes, std::uint32_t first) const {
     for (std::uint32_t i = 0; i < buffers_.size(); ++i)
         writes.storageBuffer(first + i, buffers_[i].handle());
+    writes.storageBuffer(first + static_cast<std::uint32_t>(buffers_.size()),
+                         rayCounters_.handle());
 }
 
 std::vector<vk::DescriptorType> GpuScene::bindingTypes() {

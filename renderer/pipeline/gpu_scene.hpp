@@ -1,7 +1,8 @@
 #pragma once
 // A scene on the GPU: the BVH (accel/bvh.hpp) and the shared integrator's scene data
 // (shading/scene_data.hpp) in storage buffers, bound at consecutive bindings as
-// pipeline/gpu_scene_bindings.glsl declares them.
+// pipeline/gpu_scene_bindings.glsl declares them, and the ray counters that every traversal in
+// a shader adds to (rays traced, BVH inner nodes visited: two 64-bit counts as 32-bit word pairs).
 
 #include "accel/bvh.hpp"
 #include "gpu/pipelines.hpp"
@@ -12,7 +13,7 @@ namespace glint {
 
 class GpuScene {
 public:
-    static constexpr std::uint32_t kBindingCount = 11;
+    static constexpr std::uint32_t kBindingCount = 12;
 
     GpuScene(gpu::Context& gpu, const scene::Scene& scene);
 
@@ -21,6 +22,7 @@ public:
     static std::vector<vk::DescriptorType> bindingTypes();
 
     const scene::Scene& scene() const { return scene_; }
+    const gpu::Buffer& rayCounters() const { return rayCounters_; }
     const accel::BvhStats& bvhStats() const { return bvhStats_; }
     std::uint32_t triangleCount() const { return triangleCount_; }
     const shading::SceneLights& lights() const { return lights_; }
@@ -35,6 +37,7 @@ private:
     shading::SceneLights lights_{};
     glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
     std::vector<gpu::Buffer> buffers_;
+    gpu::Buffer rayCounters_;
 };
 
 } // namespace glint

@@ -6,6 +6,8 @@
 //       that each spin a fixed chain of dependent floating-point steps; N is calibrated at
 //       start-up from two timed dispatches (their difference cancels the submission overhead)
 //       and printed on stderr.
+//   GLINT_INJECT_WORK=<pass>:<N>wg  the same with N workgroups as given: the same work in every
+//       process, where a calibration under a changing load would vary it.
 //   GLINT_INJECT_BIAS=<factor>  multiplies the R, G and B of the output image by <factor>
 //       (e.g. 1.03: everything 3% too bright).
 // A malformed value is an InputError naming the variable.

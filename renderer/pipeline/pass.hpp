@@ -49,9 +49,10 @@ struct FrameResources {
     gpu::Texture* target(const std::string& name) const;
     gpu::Texture& requireTarget(const std::string& name) const; // throws when absent
 
-    // Hybrid passes bind the scene at 0..10 and the frame constants at 11
-    // (pipeline/frame_bindings.glsl); their own bindings follow from kFirstPassBinding.
-    static constexpr std::uint32_t kFirstPassBinding = 12;
+    // Hybrid passes bind the scene at 0..11 and the frame constants at 12
+    // (pipeline/frame_bindings.glsl); their own bindings follow from kFirstPassBinding, which
+    // the shaders know as GLINT_PASS_BINDING.
+    static constexpr std::uint32_t kFirstPassBinding = 13;
     static std::vector<vk::DescriptorType> frameBindingTypes();
     void bindFrame(gpu::DescriptorWrites& writes) const;
 };

@@ -79,14 +79,23 @@ json timingsJson(const gpu::DeviceInfo& device, vk::Extent2D extent, const json&
             it->second.push_back(value);
     };
     std::vector<double> frameSamples;
+    std::map<std::string, std::map<std::string, std::vector<double>>> countSamples;
     for (std::size_t f = 0; f < timings.frames.size(); ++f) {
         const gpu::FrameTimings& frame = timings.frames[f];
         const bool warmup = f < timings.warmupFrames;
-        frames.push_back({{"index", frame.index},
-                          {"warmup", warmup},
-                          {"passes", scopeTree(frame, -1)},
-                          {"gpu_total_ms", frame.gpuTotalMs},
-                          {"cpu_ms", frame.cpuMs}});
+        json entry = {{"index", frame.index},
+                      {"warmup", warmup},
+                      {"passes", scopeTree(frame, -1)},
+                      {"gpu_total_ms", frame.gpuTotalMs},
+                      {"cpu_ms", frame.cpuMs}};
+        if (f < timings.counts.size()) {
+            entry["counts"] = timings.counts[f];
+            if (!warmup)
+                for (const auto& [pass, counters] : timings.counts[f])
+                    for (const auto& [counter, value] : counters)
+                        countSamples[pass][counter].push_back(double(value));
+        }
+        frames.push_back(std::move(entry));
         if (warmup)
             continue;
         frameSamples.push_back(frame.gpuTotalMs);
@@ -99,6 +108,13 @@ json timingsJson(const gpu::DeviceInfo& device, vk::Extent2D extent, const json&
         summary["passes"].push_back(summaryEntry(name, samples));
     for (const auto& [name, samples] : scopeSamples)
         summary["scopes"].push_back(summaryEntry(name, samples));
+    // Counts per pass: the median frame's (they differ between frames only where the work
+    // does, e.g. with the raster jitter or a fractional ray rate's pattern).
+    json counts = json::object();
+    for (const auto& [pass, counters] : countSamples)
+        for (const auto& [counter, samples] : counters)
+            counts[pass][counter] = median(samples);
+    summary["counts"] = std::move(counts);
     summary["median_frame_ms"] = frameSamples.empty() ? 0.0 : median(frameSamples);
     summary["frames"] = frameSamples.size();
     return {{"glint_version", buildInfo().version},

@@ -289,6 +289,14 @@ TEST(HarnessInjection, WorkAndBiasHooksChangeWhatTheyClaim) {
     const double slowed = render("slowed", "GLINT_INJECT_WORK=pathtrace:40000");
     EXPECT_GT(slowed - plain, 20.0) << "40 ms of injected work";
     EXPECT_LT(slowed - plain, 100.0) << "40 ms of injected work";
+    // A fixed number of workgroups: exactly their invocations (8 each) join the pass's count.
+    render("fixed", "GLINT_INJECT_WORK=pathtrace:100wg");
+    const auto invocations = [&](const std::string& name) {
+        return readJson(dir /
+                        (name + ".json"))["summary"]["counts"]["pathtrace"]["compute_invocations"]
+            .get<double>();
+    };
+    EXPECT_EQ(invocations("fixed") - invocations("plain"), 800.0);
     render("bright", "GLINT_INJECT_BIAS=1.5");
     EXPECT_NEAR(meanOfRed(dir / "bright.exr") / meanOfRed(dir / "plain.exr"), 1.5, 1e-3);
     EXPECT_EQ(runGlint("render --scene cornell --mode pathtrace --width 8 --height 8 --frames 1 "

@@ -22,7 +22,8 @@ add_executable(gpu_tests
   gpu/frame_loop_test.cpp
   gpu/gpu_trace_test.cpp
   gpu/pathtrace_test.cpp
-  gpu/hybrid_test.cpp)
+  gpu/hybrid_test.cpp
+  gpu/pass_counters_test.cpp)
 glint_add_shaders(gpu_tests gpu/pattern.comp gpu/busy.comp)
 target_link_libraries(gpu_tests PRIVATE glint_pipeline glint_reference glint_scene GTest::gtest_main
                       glint_warnings)

@@ -14,6 +14,31 @@ def verdicts(path, kinds, metric=None):
             if c["kind"] in kinds and (metric is None or c["metric"] == metric)]
 
 
+def pathtrace_ratio(path):
+    report = json.load(open(path))
+    ratios = [c["ratio"] for c in report["comparisons"]
+              if c["kind"] == "time" and c["metric"] == "pathtrace"]
+    return ratios[0] if ratios else float("nan")
+
+
+def loads(out):
+    """Load average (1 minute) after each timing trial, by level, from trials.log."""
+    by_level = {}
+    path = os.path.join(out, "trials.log")
+    if os.path.exists(path):
+        for line in open(path):
+            m = re.match(r"time level=(\d+) trial=\d+ exit=\d+ load=([\d.]+)", line)
+            if m:
+                by_level.setdefault(m.group(1), []).append(float(m.group(2)))
+    return by_level
+
+
+def median(values):
+    values = sorted(values)
+    n = len(values)
+    return (values[n // 2] + values[(n - 1) // 2]) / 2 if n else float("nan")
+
+
 def repetitions(path):
     report = json.load(open(path))
     counts = [c["head_samples"] for c in report["comparisons"] if c["kind"] == "time"]
@@ -21,12 +46,13 @@ def repetitions(path):
 
 
 rows = []
+trial_loads = loads(out)
 for level in ["0", "5", "10", "20"]:
     files = sorted(glob.glob(os.path.join(out, f"time-{level}-*.json")))
     if not files:
         continue
     caught = unknown = any_regression = 0
-    reps = []
+    reps, ratios = [], []
     for f in files:
         v = verdicts(f, {"time"}, "pathtrace")
         caught += "regression" in v
@@ -34,12 +60,15 @@ for level in ["0", "5", "10", "20"]:
         any_regression += "regression" in verdicts(f, {"time", "count", "quality", "image",
                                                          "values"})
         reps.append(repetitions(f))
+        ratios.append(pathtrace_ratio(f))
     n = len(files)
+    load = trial_loads.get(level, [])
+    load_range = f"{min(load):.1f}-{max(load):.1f}" if load else "-"
     label = "A/A (no change)" if level == "0" else f"pathtrace +{level}%"
     rate = any_regression if level == "0" else caught
     what = "false alarms" if level == "0" else "power"
     rows.append(f"| {label} | {n} | {rate}/{n} = {100.0 * rate / n:.0f}% {what} | "
-                f"{unknown} | {sum(reps) / n:.1f} |")
+                f"{unknown} | {sum(reps) / n:.1f} | {median(ratios):.3f} | {load_range} |")
 
 for bias in ["1.00", "1.03"]:
     files = sorted(glob.glob(os.path.join(out, f"quality-{bias}-*.json")))
@@ -49,10 +78,11 @@ for bias in ["1.00", "1.03"]:
     n = len(files)
     label = "quality A/A (other seed)" if bias == "1.00" else "image 3% too bright"
     what = "false alarms" if bias == "1.00" else "power"
-    rows.append(f"| {label} | {n} | {flagged}/{n} = {100.0 * flagged / n:.0f}% {what} | - | 1 |")
+    rows.append(f"| {label} | {n} | {flagged}/{n} = {100.0 * flagged / n:.0f}% {what} | - | 1 | - | - |")
 
 pass_ms = open(os.path.join(out, "pass_ms.txt")).read().strip()
 print(f"Base: {pass_ms}\n")
-print("| change | trials | verdict rate | unknown | repetitions per side (mean) |")
-print("|---|---|---|---|---|")
+print("| change | trials | verdict rate | unknown | repetitions per side (mean) | "
+      "median head/base ratio | load average |")
+print("|---|---|---|---|---|---|---|")
 print("\n".join(rows))

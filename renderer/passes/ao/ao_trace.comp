@@ -10,9 +10,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "passes/gbuffer/gbuffer.glsl"
 
-layout(binding = 12, rgba32ui) uniform readonly uimage2D visibilityTarget;
-layout(binding = 13, rgba32f) uniform writeonly image2D raw;
-layout(binding = 14, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform writeonly image2D raw;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D normalDepth;
 
 layout(constant_id = 0) const uint kScreenSpace = 0u;
 
@@ -29,7 +29,7 @@ bool openByRay(Surface s, vec3 direction, float radius) {
     ray.tMin = 0.0;
     ray.direction = direction;
     ray.tMax = radius;
-    return !traceAny(ray);
+    return !GLINT_TRACE_ANY(ray);
 }
 
 bool openOnScreen(Surface s, vec3 direction, float distance, float radius) {

@@ -11,9 +11,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "pipeline/frame_bindings.glsl"
 
-layout(binding = 12, rgba32f) uniform readonly image2D source;
-layout(binding = 13, rgba32f) uniform writeonly image2D destination;
-layout(binding = 14, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 0, rgba32f) uniform readonly image2D source;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform writeonly image2D destination;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D normalDepth;
 
 layout(push_constant) uniform Parameters {
     int step;

@@ -10,12 +10,12 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "pipeline/frame_bindings.glsl"
 
-layout(binding = 12, rgba32f) uniform readonly image2D raw;
-layout(binding = 13, rgba32f) uniform readonly image2D history;
-layout(binding = 14, rgba32f) uniform writeonly image2D accumulated;
-layout(binding = 15, rgba32f) uniform readonly image2D normalDepth;
-layout(binding = 16, rgba32f) uniform readonly image2D previousNormalDepth;
-layout(binding = 17, rgba32f) uniform readonly image2D motion;
+layout(binding = GLINT_PASS_BINDING + 0, rgba32f) uniform readonly image2D raw;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D history;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform writeonly image2D accumulated;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform readonly image2D previousNormalDepth;
+layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform readonly image2D motion;
 
 layout(push_constant) uniform Parameters {
     float alpha;

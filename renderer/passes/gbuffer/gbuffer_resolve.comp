@@ -7,10 +7,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "passes/gbuffer/gbuffer.glsl"
 
-layout(binding = 12, rgba32ui) uniform readonly uimage2D visibilityTarget;
-layout(binding = 13, rgba32f) uniform writeonly image2D normalDepth; // xyz: shading normal, w: depth (0: sky)
-layout(binding = 14, rgba32f) uniform writeonly image2D geometry;    // xyz: geometric normal, w: 1 if a surface
-layout(binding = 15, rgba32f) uniform writeonly image2D motion;      // xy: previous - current pixel position, z: previous depth
+layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform writeonly image2D normalDepth; // xyz: shading normal, w: depth (0: sky)
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform writeonly image2D geometry;    // xyz: geometric normal, w: 1 if a surface
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform writeonly image2D motion;      // xy: previous - current pixel position, z: previous depth
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);

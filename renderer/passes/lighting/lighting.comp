@@ -9,11 +9,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "passes/gbuffer/gbuffer.glsl"
 #include "shading/hybrid_lighting.glsl"
 
-layout(binding = 12, rgba32ui) uniform readonly uimage2D visibilityTarget;
-layout(binding = 13, rgba32f) uniform readonly image2D shadows;
-layout(binding = 14, rgba32f) uniform readonly image2D occlusion;
-layout(binding = 15, rgba32f) uniform readonly image2D motion;
-layout(binding = 16, rgba32f) uniform writeonly image2D hdrColor;
+layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D shadows;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D occlusion;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D motion;
+layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform writeonly image2D hdrColor;
 
 layout(constant_id = 0) const uint kHasShadows = 0u;
 layout(constant_id = 1) const uint kHasAo = 0u;

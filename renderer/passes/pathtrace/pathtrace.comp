@@ -10,9 +10,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "pipeline/gpu_scene_bindings.glsl"
 #include "shading/path_tracer.glsl"
 
-layout(binding = 11, std430) buffer Accumulation { vec4 accumulation[]; }; // per pixel: mean
+layout(binding = 12, std430) buffer Accumulation { vec4 accumulation[]; }; // per pixel: mean
                                                                           // (w: n), M2
-layout(binding = 12, rgba32f) uniform writeonly image2D hdrColor;
+layout(binding = 13, rgba32f) uniform writeonly image2D hdrColor;
 
 layout(push_constant) uniform Parameters {
     vec4 position;

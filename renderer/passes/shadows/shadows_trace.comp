@@ -11,9 +11,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "passes/shadows/shadow_map.glsl"
 #include "shading/lights.glsl"
 
-layout(binding = 12, rgba32ui) uniform readonly uimage2D visibilityTarget;
-layout(binding = 13, rgba32f) uniform writeonly image2D raw;
-layout(binding = 14, r32f) uniform readonly image2D shadowMap;
+layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform writeonly image2D raw;
+layout(binding = GLINT_PASS_BINDING + 2, r32f) uniform readonly image2D shadowMap;
 
 layout(constant_id = 0) const uint kRasterSun = 0u; // 1: the sun by the shadow map
 
@@ -30,7 +30,7 @@ bool occluded(Surface s, vec3 direction, float distance) {
     ray.tMin = 0.0;
     ray.direction = direction;
     ray.tMax = distance;
-    return traceAny(ray);
+    return GLINT_TRACE_ANY(ray);
 }
 
 // Percentage-closer filtering over a 4x4 footprint scaled to the sun disc's penumbra at a

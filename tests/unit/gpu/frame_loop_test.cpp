@@ -42,6 +42,16 @@ TEST_F(GpuTest, FrameLoopTimesEveryEnabledPassOverFramesInFlight) {
     const auto json = glint::timingsJson(gpu().info(), {64, 48}, settings.toJson(), run);
     EXPECT_EQ(json["summary"]["frames"], 7);
     EXPECT_EQ(json["summary"]["passes"].size(), expected.size());
+    // Counts per pass, per frame and as the summary's median; no scene: no rays.
+    ASSERT_EQ(run.counts.size(), run.frames.size());
+    for (const std::string& pass : expected) {
+        EXPECT_EQ(run.counts.back().at(pass).count("rays"), 0u) << pass;
+        if (!gpu().pipelineStatistics())
+            continue;
+        EXPECT_EQ(json["summary"]["counts"][pass]["compute_invocations"].get<double>(),
+                  double(run.counts.back().at(pass).at("compute_invocations")))
+            << pass;
+    }
 }
 
 TEST_F(GpuTest, DisabledPassIsAbsentFromTheFrame) {
