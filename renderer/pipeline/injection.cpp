@@ -61,10 +61,10 @@ WorkInjection::WorkInjection(gpu::Context& context) {
     const bool fixed = amount.size() > 2 && amount.ends_with("wg");
     if (fixed)
         amount.resize(amount.size() - 2);
-    const double value = parseNumber(amount, "GLINT_INJECT_WORK");
+    const double quantity = parseNumber(amount, "GLINT_INJECT_WORK");
     gpu_ = std::make_unique<Gpu>(context);
     if (fixed) {
-        iterations_ = static_cast<std::uint32_t>(std::clamp(value, 1.0, 1.0e7));
+        iterations_ = static_cast<std::uint32_t>(std::clamp(quantity, 1.0, 1.0e7));
         std::fprintf(stderr, "GLINT_INJECT_WORK: %u workgroups in pass %s\n", iterations_,
                      pass_.c_str());
         return;
@@ -87,7 +87,8 @@ WorkInjection::WorkInjection(gpu::Context& context) {
     const double longSeconds = timed(kLong), shortSeconds = timed(kShort);
     const double perIteration =
         std::max((longSeconds - shortSeconds) / double(kLong - kShort), 1e-12);
-    iterations_ = static_cast<std::uint32_t>(std::clamp(value * 1e-6 / perIteration, 1.0, 1.0e7));
+    iterations_ =
+        static_cast<std::uint32_t>(std::clamp(quantity * 1e-6 / perIteration, 1.0, 1.0e7));
     std::fprintf(stderr, "GLINT_INJECT_WORK: %u workgroups of %.1f us in pass %s\n", iterations_,
                  perIteration * 1e6, pass_.c_str());
 }
