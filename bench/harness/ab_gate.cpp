@@ -47,6 +47,9 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
     prepareFolder(headDir, spec, headProvenance, "head");
     ReferenceCache references;
     references.prepare(selected);
+    // Repetition r of the base and of the head ran next to each other: compare them as pairs.
+    GateOptions gate = options.gate;
+    gate.paired = true;
 
     SampleSet base{baseDir.string(), baseProvenance, spec.name, {}};
     SampleSet head{headDir.string(), headProvenance, spec.name, {}};
@@ -90,7 +93,7 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
             SampleSet headOne{head.name, head.provenance, head.specName, {}};
             baseOne.configs[config.id] = base.configs[config.id];
             headOne.configs[config.id] = head.configs[config.id];
-            if (failed || done >= cap || !needsMoreData(runGate(baseOne, headOne, options.gate)))
+            if (failed || done >= cap || !needsMoreData(runGate(baseOne, headOne, gate)))
                 break;
             runPairs(std::min(options.step, cap - done));
         }
@@ -98,7 +101,7 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
     }
     for (const fs::path& dir : {baseDir, headDir})
         writeBenchmarkJson(loadResults(dir), dir / "benchmark.json");
-    return runGate(base, head, options.gate);
+    return runGate(base, head, gate);
 }
 
 } // namespace glint::harness

@@ -83,11 +83,23 @@ Comparison compareTiming(const std::vector<double>& base, const std::vector<doub
         c.note = "below the timing floor (--min-ms)";
         return c;
     }
-    const RatioInterval interval = bootstrapMedianRatio(base, head, options.confidence);
+    // Interleaved runs pair head[i] with base[i]: comparing within pairs cancels what the
+    // machine's load does to both, which shifts whole stretches of an A/B run.
+    c.paired = options.paired && base.size() == head.size();
+    const RatioInterval interval = c.paired
+                                       ? bootstrapPairedMedianRatio(base, head, options.confidence)
+                                       : bootstrapMedianRatio(base, head, options.confidence);
     c.ratio = interval.ratio;
     c.low = interval.low;
     c.high = interval.high;
-    c.pValue = mannWhitneyU(base, head).pValue;
+    if (c.paired) {
+        std::vector<double> logRatios;
+        for (std::size_t i = 0; i < base.size(); ++i)
+            logRatios.push_back(std::log(head[i] / base[i]));
+        c.pValue = wilcoxonSignedRank(logRatios).pValue;
+    } else {
+        c.pValue = mannWhitneyU(base, head).pValue;
+    }
     const double limit = 1.0 + c.threshold;
     const bool significant = c.pValue < options.alpha && (c.low > 1.0 || c.high < 1.0);
     if (significant && c.ratio > limit && c.low > 1.0) {

@@ -1,11 +1,12 @@
 #pragma once
 // The regression gate: compares a head run with a base (a stored baseline or another results
 // folder) configuration by configuration. Timing per pass and per frame: a regression only when
-// the Mann-Whitney U test and the bootstrap interval of the median ratio both exclude "no
-// change" and the effect is above the pass's threshold; "unknown" when the data cannot rule out
-// a regression over the threshold (too noisy to tell). Low-noise counts: their ratio against a
-// tight threshold. Quality: metrics vs the reference worse than a tolerance, any NaN/Inf, or a
-// changed image where a configuration is marked exact.
+// the Mann-Whitney U test and the bootstrap interval of the median ratio (for the A/B gate's
+// paired runs: the Wilcoxon signed-rank test and the interval of the pairs' median ratio) both
+// exclude "no change" and the effect is above the pass's threshold; "unknown" when the data cannot
+// rule out a regression over the threshold (too noisy to tell). Low-noise counts: their ratio
+// against a tight threshold. Quality: metrics vs the reference worse than a tolerance, any NaN/Inf,
+// or a changed image where a configuration is marked exact.
 
 #include "harness/results.hpp"
 
@@ -56,6 +57,10 @@ struct GateOptions {
     std::vector<std::string> metrics = {"flip", "relmse"};
     std::map<std::string, QualityTolerance> tolerances = defaultTolerances();
     bool compareCountsOfProcess = false; // process/instructions includes driver start-up noise
+    // Timing samples are pairs (the A/B gate's interleaved repetitions): Wilcoxon signed-rank
+    // and a bootstrap of the pairs' median ratio instead of Mann-Whitney U and the ratio of
+    // medians.
+    bool paired = false;
 
     static std::map<std::string, QualityTolerance> defaultTolerances();
 };
@@ -75,6 +80,7 @@ struct Comparison {
     double pValue = 1.0;
     double threshold = 0.0; // relative (time, count) or absolute tolerance (quality)
     int baseSamples = 0, headSamples = 0;
+    bool paired = false; // time: compared as pairs
     std::string note;
 };
 

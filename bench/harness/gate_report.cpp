@@ -101,6 +101,7 @@ json gateJson(const GateReport& report) {
                                {"ratio", number(c.ratio)},
                                {"interval", {number(c.low), number(c.high)}},
                                {"p_value", number(c.pValue)},
+                               {"paired", c.paired},
                                {"threshold", c.threshold},
                                {"base_samples", c.baseSamples},
                                {"head_samples", c.headSamples},

@@ -113,43 +113,129 @@ MannWhitney mannWhitneyU(const std::vector<double>& a, const std::vector<double>
     return result;
 }
 
-RatioInterval bootstrapMedianRatio(const std::vector<double>& base, const std::vector<double>& head,
-                                   double confidence, int resamples, std::uint64_t seed) {
-    RatioInterval interval;
-    if (base.empty() || head.empty())
-        return {std::nan(""), std::nan(""), std::nan("")};
-    interval.ratio = median(head) / median(base);
-    std::uint64_t state = seed;
-    const auto next = [&state]() { // SplitMix64: small, fast, the same everywhere
+namespace {
+
+// SplitMix64: small, fast and the same everywhere, so intervals are reproducible.
+struct SplitMix64 {
+    std::uint64_t state;
+    std::uint64_t next() {
         std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
         z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
         z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
         return z ^ (z >> 31);
-    };
-    const auto resampledMedian = [&](const std::vector<double>& sample,
-                                     std::vector<double>& scratch) {
-        scratch.resize(sample.size());
-        for (double& v : scratch)
-            v = sample[next() % sample.size()];
-        std::nth_element(scratch.begin(), scratch.begin() + scratch.size() / 2, scratch.end());
-        const double upper = scratch[scratch.size() / 2];
-        if (scratch.size() % 2)
-            return upper;
-        const double lower =
-            *std::max_element(scratch.begin(), scratch.begin() + scratch.size() / 2);
-        return 0.5 * (lower + upper);
-    };
+    }
+};
+
+double medianInPlace(std::vector<double>& values) {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    const double upper = values[values.size() / 2];
+    if (values.size() % 2)
+        return upper;
+    return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + values.size() / 2));
+}
+
+double resampledMedian(const std::vector<double>& sample, SplitMix64& random,
+                       std::vector<double>& scratch) {
+    scratch.resize(sample.size());
+    for (double& v : scratch)
+        v = sample[random.next() % sample.size()];
+    return medianInPlace(scratch);
+}
+
+RatioInterval percentileInterval(double ratio, std::vector<double>& resampled, double confidence) {
+    const double tail = 0.5 * (1.0 - confidence);
+    return {ratio, quantile(resampled, tail), quantile(resampled, 1.0 - tail)};
+}
+
+// Number of subsets of the ranks 1..n with each sum w: the exact null distribution of W+.
+std::vector<double> exactSignedRankCounts(int n) {
+    std::vector<double> counts(n * (n + 1) / 2 + 1, 0.0);
+    counts[0] = 1.0;
+    for (int rank = 1; rank <= n; ++rank)
+        for (int w = rank * (rank + 1) / 2; w >= rank; --w)
+            counts[w] += counts[w - rank];
+    return counts;
+}
+
+} // namespace
+
+SignedRank wilcoxonSignedRank(const std::vector<double>& differences) {
+    SignedRank result;
+    std::vector<double> nonZero;
+    for (double d : differences)
+        if (d != 0.0)
+            nonZero.push_back(d);
+    const std::size_t n = nonZero.size();
+    result.pairs = static_cast<int>(n);
+    if (n == 0)
+        return result;
+    std::sort(nonZero.begin(), nonZero.end(),
+              [](double a, double b) { return std::abs(a) < std::abs(b); });
+    double tieTerm = 0.0; // sum of t^3 - t over groups of equal |d|
+    for (std::size_t i = 0; i < n;) {
+        std::size_t j = i;
+        while (j + 1 < n && std::abs(nonZero[j + 1]) == std::abs(nonZero[i]))
+            ++j;
+        const double rank = 0.5 * double(i + j) + 1.0;
+        const double t = double(j - i + 1);
+        tieTerm += t * t * t - t;
+        for (std::size_t k = i; k <= j; ++k)
+            if (nonZero[k] > 0.0)
+                result.wPlus += rank;
+        i = j + 1;
+    }
+    const double nn = double(n);
+    if (tieTerm == 0.0 && n <= 20) {
+        const std::vector<double> counts = exactSignedRankCounts(static_cast<int>(n));
+        const double all = std::ldexp(1.0, static_cast<int>(n));
+        const int w = static_cast<int>(std::lround(result.wPlus));
+        double lower = 0.0, upper = 0.0;
+        for (int k = 0; k <= w; ++k)
+            lower += counts[k];
+        for (int k = w; k < static_cast<int>(counts.size()); ++k)
+            upper += counts[k];
+        result.pValue = std::min(1.0, 2.0 * std::min(lower, upper) / all);
+        result.exact = true;
+        return result;
+    }
+    const double mean = nn * (nn + 1.0) / 4.0;
+    const double variance = nn * (nn + 1.0) * (2.0 * nn + 1.0) / 24.0 - tieTerm / 48.0;
+    if (variance <= 0.0)
+        return result;
+    const double z = (std::abs(result.wPlus - mean) - 0.5) / std::sqrt(variance);
+    result.pValue = std::min(1.0, std::erfc(std::max(z, 0.0) / std::sqrt(2.0)));
+    return result;
+}
+
+RatioInterval bootstrapMedianRatio(const std::vector<double>& base, const std::vector<double>& head,
+                                   double confidence, int resamples, std::uint64_t seed) {
+    if (base.empty() || head.empty())
+        return {std::nan(""), std::nan(""), std::nan("")};
+    SplitMix64 random{seed};
     std::vector<double> ratios, scratchA, scratchB;
     ratios.reserve(resamples);
     for (int i = 0; i < resamples; ++i) {
-        const double b = resampledMedian(base, scratchA);
-        const double h = resampledMedian(head, scratchB);
+        const double b = resampledMedian(base, random, scratchA);
+        const double h = resampledMedian(head, random, scratchB);
         ratios.push_back(h / b);
     }
-    const double tail = 0.5 * (1.0 - confidence);
-    interval.low = quantile(ratios, tail);
-    interval.high = quantile(ratios, 1.0 - tail);
-    return interval;
+    return percentileInterval(median(head) / median(base), ratios, confidence);
+}
+
+RatioInterval bootstrapPairedMedianRatio(const std::vector<double>& base,
+                                         const std::vector<double>& head, double confidence,
+                                         int resamples, std::uint64_t seed) {
+    if (base.empty() || base.size() != head.size())
+        return {std::nan(""), std::nan(""), std::nan("")};
+    std::vector<double> pairRatios;
+    for (std::size_t i = 0; i < base.size(); ++i)
+        pairRatios.push_back(head[i] / base[i]);
+    SplitMix64 random{seed};
+    std::vector<double> medians, scratch;
+    medians.reserve(resamples);
+    for (int i = 0; i < resamples; ++i)
+        medians.push_back(resampledMedian(pairRatios, random, scratch));
+    return percentileInterval(median(pairRatios), medians, confidence);
 }
 
 } // namespace glint::harness

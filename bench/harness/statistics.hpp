@@ -2,7 +2,8 @@
 // Statistics for the gate: medians and spread, the Mann-Whitney U test (exact for small samples
 // without ties, else the normal approximation with tie and continuity corrections, as SciPy and
 // Google Benchmark's compare.py compute it), and a deterministic bootstrap confidence interval of
-// the ratio of medians.
+// the ratio of medians. For paired samples (the A/B gate's interleaved runs): the Wilcoxon
+// signed-rank test and a bootstrap of the median of the pairs' ratios.
 
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,18 @@ struct MannWhitney {
 // Two-sided test of "the two samples come from one distribution". Empty samples give p = 1.
 MannWhitney mannWhitneyU(const std::vector<double>& a, const std::vector<double>& b);
 
+struct SignedRank {
+    double wPlus = 0.0;  // sum of the ranks of |d| over the positive differences
+    double pValue = 1.0; // two-sided
+    bool exact = false;
+    int pairs = 0; // non-zero differences used
+};
+
+// Two-sided Wilcoxon signed-rank test of "the differences are symmetric about 0". Zero
+// differences are dropped (Wilcoxon's method, SciPy's default); exact up to 20 pairs without
+// ties in |d|, else the normal approximation with tie and continuity corrections.
+SignedRank wilcoxonSignedRank(const std::vector<double>& differences);
+
 struct RatioInterval {
     double ratio = 1.0; // median(head) / median(base)
     double low = 1.0;
@@ -35,5 +48,12 @@ struct RatioInterval {
 RatioInterval bootstrapMedianRatio(const std::vector<double>& base, const std::vector<double>& head,
                                    double confidence = 0.99, int resamples = 2000,
                                    std::uint64_t seed = 0x5eedf00dull);
+
+// Paired samples (head[i] measured beside base[i]): the ratio is the median of head[i]/base[i]
+// and the percentile bootstrap resamples pairs, so what the pairs share (the machine's load at
+// the time) cancels. Needs equal sizes.
+RatioInterval bootstrapPairedMedianRatio(const std::vector<double>& base,
+                                         const std::vector<double>& head, double confidence = 0.99,
+                                         int resamples = 2000, std::uint64_t seed = 0x5eedf00dull);
 
 } // namespace glint::harness

@@ -1,3 +1,4 @@
+#include "glint_process.hpp"
 #include "image/image_io.hpp"
 
 #include <filesystem>
@@ -11,35 +12,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string out;
-    std::string err;
-};
+using Result = glint::test_support::ProcessResult;
+using glint::test_support::readAll;
+using glint::test_support::runGlint;
 
 fs::path scratchDirectory() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() /
-                         ("glint-cli-" + std::to_string(::getpid()) + "-" + test->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// Runs `glint <arguments>` through the shell with an optional environment prefix.
-Result runGlint(const std::string& arguments, const std::string& environment = "") {
-    const fs::path dir = fs::temp_directory_path();
-    const fs::path out = dir / ("stdout-" + std::to_string(::getpid()));
-    const fs::path err = dir / ("stderr-" + std::to_string(::getpid()));
-    const std::string command = environment + " " GLINT_EXECUTABLE " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
+    return glint::test_support::scratchDirectory("glint-cli");
 }
 
 int lineCount(const std::string& text) {

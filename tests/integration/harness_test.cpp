@@ -2,6 +2,7 @@
 // contract, resume after kill -9, sharding and merge, gate exit codes and reports, the Google
 // Benchmark export with compare.py, and the injection hooks the gate is validated with.
 
+#include "glint_process.hpp"
 #include "image/image_io.hpp"
 
 #include <chrono>
@@ -20,35 +21,12 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string out;
-    std::string err;
-};
+using Result = glint::test_support::ProcessResult;
+using glint::test_support::readAll;
+using glint::test_support::runGlint;
 
 fs::path scratchDirectory() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir =
-        fs::temp_directory_path() / ("glint-harness-cli-" + std::to_string(::getpid()) + "-" +
-                                     test->test_suite_name() + test->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-Result runGlint(const std::string& arguments, const std::string& environment = "") {
-    const fs::path dir = fs::temp_directory_path();
-    const fs::path out = dir / ("harness-stdout-" + std::to_string(::getpid()));
-    const fs::path err = dir / ("harness-stderr-" + std::to_string(::getpid()));
-    const std::string command = environment + " " GLINT_EXECUTABLE " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
+    return glint::test_support::scratchDirectory("glint-harness-cli");
 }
 
 json readJson(const fs::path& path) {
@@ -108,8 +86,9 @@ TEST(HarnessSweep, ResumeAfterKillLosesAndDuplicatesNothing) {
     const pid_t pid = fork();
     if (pid == 0) {
         setpgid(0, 0); // its own group, so kill -9 reaches the render child too
-        execl(GLINT_EXECUTABLE, GLINT_EXECUTABLE, "sweep", "--spec", spec.c_str(), "--out",
-              out.c_str(), static_cast<char*>(nullptr));
+        const char* glint = glint::test_support::glintExecutable();
+        execl(glint, glint, "sweep", "--spec", spec.c_str(), "--out", out.c_str(),
+              static_cast<char*>(nullptr));
         _exit(127);
     }
     setpgid(pid, pid);

@@ -4,9 +4,8 @@
 # at <build>/artifacts/report/report.png and the report it checked at <build>/artifacts/report/report/.
 find_package(SQLite3 REQUIRED)
 add_executable(report_tests report_test.cpp)
-target_compile_definitions(report_tests PRIVATE GLINT_EXECUTABLE="$<TARGET_FILE:glint>")
-target_link_libraries(report_tests PRIVATE glint_report glint_image SQLite::SQLite3 GTest::gtest_main
-                      glint_warnings)
+target_link_libraries(report_tests PRIVATE glint_process_test_support glint_report glint_image
+                      SQLite::SQLite3 GTest::gtest_main glint_warnings)
 add_dependencies(report_tests glint)
 gtest_discover_tests(report_tests PROPERTIES LABELS gpu DISCOVERY_MODE PRE_TEST)
 

@@ -2,6 +2,7 @@
 // files, its data (verdicts, Pareto frontier, history), and bad input (exit 2, one line naming
 // the file, nothing written). The browser half is tests/browser/report_browser_test.js.
 
+#include "glint_process.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "report/pareto.hpp"
@@ -20,16 +21,9 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string out;
-    std::string err;
-};
-
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
+using Result = glint::test_support::ProcessResult;
+using glint::test_support::readAll;
+using glint::test_support::runGlint;
 
 void writeText(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());
@@ -37,21 +31,7 @@ void writeText(const fs::path& path, const std::string& text) {
 }
 
 fs::path scratch() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() /
-                         ("glint-report-" + std::to_string(::getpid()) + "-" + test->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-Result runGlint(const std::string& arguments) {
-    const fs::path out = fs::temp_directory_path() / ("report-out-" + std::to_string(::getpid()));
-    const fs::path err = fs::temp_directory_path() / ("report-err-" + std::to_string(::getpid()));
-    const std::string command = std::string(GLINT_EXECUTABLE) + " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
+    return glint::test_support::scratchDirectory("glint-report");
 }
 
 int lines(const std::string& text) {

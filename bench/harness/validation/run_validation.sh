@@ -27,29 +27,38 @@ cat >"$out/timing.json" <<'EOF'
  "mode": "pathtrace", "frames": 8, "warmup": 2, "repetitions": 6}
 EOF
 
-# One calibration for every trial, so each head process adds the same work: the pathtrace
-# pass's median and the spin's workgroups for 1% of it, each the median of five renders.
-median_of_five() { sort -n | sed -n 3p; }
-pass_ms=$(for i in 1 2 3 4 5; do
-  "$glint" render --scene cornell --mode pathtrace --width 64 --height 36 --frames 8 --warmup 2 \
-    --out "$out/probe.exr" --timings "$out/probe.json" >/dev/null 2>&1
-  /usr/bin/python3 -c "import json,sys; d=json.load(open('$out/probe.json')); \
-print([p['median_ms'] for p in d['summary']['passes'] if p['name']=='pathtrace'][0])"
-done | median_of_five)
-us_per_percent=$(/usr/bin/python3 -c "print(int($pass_ms * 10))")
-groups_per_percent=$(for i in 1 2 3 4 5; do
-  GLINT_INJECT_WORK=pathtrace:$us_per_percent "$glint" render --scene cornell --mode pathtrace \
-    --width 8 --height 8 --frames 1 --out "$out/probe.exr" 2>&1 >/dev/null |
-    sed -n 's/^GLINT_INJECT_WORK: \([0-9]*\) workgroups.*/\1/p'
-done | median_of_five)
-echo "pathtrace pass: $pass_ms ms (median of 5 renders); 1% of it: $groups_per_percent workgroups" |
+# One calibration for every trial, so each head process adds the same work. The spin's cost in
+# the frame is a fixed part (its barrier and dispatch) plus a part per workgroup. Both are
+# measured the way the trials measure: two A/B gate runs (10 repetitions a side, interleaved, so
+# a drifting load cancels) with 12 and with 36 workgroups give the pathtrace pass's head/base
+# ratio at each, hence the line, and each level gets the workgroups where the line crosses it.
+# The table's median head/base ratio shows what the trials then measured.
+calibration_ratio() { # workgroups -> the pathtrace pass's head/base ratio
+  local dir="$out/calibration-$1"
+  rm -rf "$dir"
+  "$glint" gate --base-bin "$glint" --head-bin "$glint" --spec "$out/timing.json" --out "$dir" \
+    --head-env "GLINT_INJECT_WORK=pathtrace:$1wg" --repetitions 10 --max-repetitions 10 \
+    --json "$dir.json" >"$dir.log" 2>&1
+  /usr/bin/python3 -c "import json; r=json.load(open('$dir.json')); \
+print([c['ratio'] for c in r['comparisons'] if c['kind']=='time' and c['metric']=='pathtrace'][0])"
+}
+ratio_12=$(calibration_ratio 12)
+ratio_36=$(calibration_ratio 36)
+groups_for() { # level -> workgroups
+  /usr/bin/python3 -c "per=($ratio_36 - $ratio_12) / 24; fixed=($ratio_12 - 1) - 12 * per; \
+print(max(1, round(($1 / 100 - fixed) / per)))"
+}
+declare -A groups
+for level in 5 10 20; do groups[$level]=$(groups_for $level); done
+echo "pathtrace pass head/base: $ratio_12 with 12 workgroups, $ratio_36 with 36 (A/B, 10" \
+  "repetitions a side); workgroups for 5/10/20%: ${groups[5]}/${groups[10]}/${groups[20]}" |
   tee "$out/pass_ms.txt"
 
 timing_trial() { # level trial
   local level=$1 trial=$2 dir="$out/time-$1-$2"
   local env=()
   if [[ $level != 0 ]]; then
-    env=(--head-env "GLINT_INJECT_WORK=pathtrace:$((groups_per_percent * level))wg")
+    env=(--head-env "GLINT_INJECT_WORK=pathtrace:${groups[$level]}wg")
   fi
   rm -rf "$dir"
   "$glint" gate --base-bin "$glint" --head-bin "$glint" --spec "$out/timing.json" --out "$dir" \

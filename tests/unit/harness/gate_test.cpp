@@ -52,6 +52,56 @@ TEST(GateTiming, TooNoisyToTellIsUnknown) {
     EXPECT_GE(rate(1.1, 0.3, 3, Verdict::Unknown), 0.9);
 }
 
+// Interleaved A/B samples under a load that drifts: each pair shares a load level (a random walk
+// of 5% steps, as a shared machine's); the head is `factor` slower. The share with `verdict`.
+double pairedRate(double factor, int n, Verdict verdict, bool paired, int trials = 400) {
+    std::mt19937_64 random(99);
+    std::normal_distribution<double> step(0.0, 0.05);
+    GateOptions options;
+    options.paired = paired;
+    int count = 0;
+    for (int t = 0; t < trials; ++t) {
+        double load = 1.0;
+        std::vector<double> base, head;
+        for (int i = 0; i < n; ++i) {
+            load *= std::exp(step(random));
+            base.push_back(samples(random, 10.0 * load, 0.02, 1)[0]);
+            head.push_back(samples(random, 10.0 * factor * load, 0.02, 1)[0]);
+        }
+        count += compareTiming(base, head, options.thresholdPct, options).verdict == verdict;
+    }
+    return double(count) / trials;
+}
+
+TEST(GateTiming, PairedComparisonCancelsADriftingLoad) {
+    EXPECT_LE(pairedRate(1.0, 8, Verdict::Regression, true), 0.01);
+    EXPECT_LE(pairedRate(1.0, 12, Verdict::Regression, true), 0.01);
+    const double pairedPower = pairedRate(1.1, 8, Verdict::Regression, true);
+    EXPECT_GE(pairedPower, 0.95);
+    // The same samples unpaired: the drift hides the slowdown in many trials (measured: about
+    // half of them).
+    EXPECT_LT(pairedRate(1.1, 8, Verdict::Regression, false), pairedPower - 0.3);
+}
+
+TEST(GateTiming, SixPairsCannotCallARegressionAtOnePercent) {
+    // The smallest two-sided signed-rank p of six pairs is 2/64: the A/B gate adds repetitions.
+    const std::vector<double> base = {10.0, 10.1, 9.9, 10.2, 9.8, 10.0};
+    std::vector<double> head;
+    for (double v : base)
+        head.push_back(v * 1.3);
+    GateOptions options;
+    options.paired = true;
+    const Comparison six = compareTiming(base, head, 5.0, options);
+    EXPECT_TRUE(six.paired);
+    EXPECT_EQ(six.verdict, Verdict::Unknown);
+    std::vector<double> moreBase = base, moreHead = head;
+    for (double v : {10.1, 9.9}) {
+        moreBase.push_back(v);
+        moreHead.push_back(v * 1.3);
+    }
+    EXPECT_EQ(compareTiming(moreBase, moreHead, 5.0, options).verdict, Verdict::Regression);
+}
+
 TEST(GateTiming, PerPassThresholdApplies) {
     const std::vector<double> base = {10.0, 10.01, 9.99, 10.02, 9.98, 10.0};
     std::vector<double> head;

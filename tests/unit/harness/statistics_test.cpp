@@ -83,5 +83,65 @@ TEST(Bootstrap, IntervalOfTheMedianRatioIsDeterministicAndCoversTheShift) {
     EXPECT_GE(same.high, 1.0);
 }
 
+// Reference values from SciPy 1.10 (scipy.stats.wilcoxon, two-sided; with ties mode="approx",
+// correction=True), and the closed form: n positive differences give p = 2 / 2^n.
+TEST(WilcoxonSignedRank, MatchesSciPyAndTheClosedForm) {
+    const SignedRank allPositive = wilcoxonSignedRank({1, 2, 3, 4, 5});
+    EXPECT_TRUE(allPositive.exact);
+    EXPECT_DOUBLE_EQ(allPositive.wPlus, 15.0);
+    EXPECT_DOUBLE_EQ(allPositive.pValue, 2.0 / 32.0);
+    EXPECT_DOUBLE_EQ(wilcoxonSignedRank({3, 1, 4, 1.5, 9, 2.6, 5, 3.5, 8, 7}).pValue, 2.0 / 1024.0);
+    const SignedRank mixed = wilcoxonSignedRank({-1, 2, 3, 4, 5, 6});
+    EXPECT_DOUBLE_EQ(mixed.wPlus, 20.0);
+    EXPECT_DOUBLE_EQ(mixed.pValue, 0.0625);
+    // A zero difference is dropped, and the rest tested exactly (SciPy would switch to the
+    // normal approximation).
+    const SignedRank withZero = wilcoxonSignedRank({0, -1, 2, 3, 4, 5, 6});
+    EXPECT_EQ(withZero.pairs, 6);
+    EXPECT_DOUBLE_EQ(withZero.pValue, 0.0625);
+    const SignedRank ties = wilcoxonSignedRank({1, -1, 2, 2, -3, 4, 5});
+    EXPECT_FALSE(ties.exact);
+    EXPECT_DOUBLE_EQ(ties.wPlus, 21.5);
+    EXPECT_NEAR(ties.pValue, 0.2350444507531182, 1e-9);
+    EXPECT_NEAR(wilcoxonSignedRank({1, -1, 2, 2, -3, 4, 5, 6, -2, 7}).pValue, 0.11295248068727633,
+                1e-9);
+    EXPECT_DOUBLE_EQ(wilcoxonSignedRank({0, 0}).pValue, 1.0);
+}
+
+// Symmetric differences: the test rejects at about its level.
+TEST(WilcoxonSignedRank, FalseAlarmRateNearAlphaOnSymmetricDifferences) {
+    std::mt19937_64 random(5);
+    std::normal_distribution<double> difference(0.0, 1.0);
+    int rejected = 0;
+    const int trials = 2000;
+    for (int t = 0; t < trials; ++t) {
+        std::vector<double> d(12);
+        for (double& v : d)
+            v = difference(random);
+        rejected += wilcoxonSignedRank(d).pValue < 0.05;
+    }
+    const double rate = double(rejected) / trials;
+    EXPECT_GT(rate, 0.03);
+    EXPECT_LT(rate, 0.065);
+}
+
+TEST(Bootstrap, PairedIntervalIsTheSpreadOfThePairsRatios) {
+    // Pairs share a load that halves the speed for the second half; their ratio stays 1.1.
+    std::vector<double> base, head;
+    for (int i = 0; i < 10; ++i) {
+        const double load = i < 5 ? 1.0 : 2.0;
+        base.push_back(10.0 * load * (1.0 + 0.01 * (i % 3)));
+        head.push_back(11.0 * load * (1.0 + 0.01 * ((i + 1) % 3)));
+    }
+    const RatioInterval paired = bootstrapPairedMedianRatio(base, head);
+    EXPECT_NEAR(paired.ratio, 1.1, 0.015);
+    EXPECT_GT(paired.low, 1.07);
+    EXPECT_LT(paired.high, 1.13);
+    // Unpaired, the load's two levels make the interval span no change.
+    const RatioInterval unpaired = bootstrapMedianRatio(base, head);
+    EXPECT_LT(unpaired.low, 1.0);
+    EXPECT_TRUE(std::isnan(bootstrapPairedMedianRatio(base, {1.0}).ratio));
+}
+
 } // namespace
 } // namespace glint::harness
