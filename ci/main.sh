@@ -22,7 +22,9 @@ results="$out/results-$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
 "$glint" sweep --spec "$spec" --out "$results" --resume
 "$glint" record "$results" --db "$out/history.sqlite"
 baseline=()
-if compgen -G "baselines/*/ci.json" > /dev/null; then
+# The baseline of this run's device class, if one is committed (baselines/<class>/ci.json).
+class=$(sed -n 's/.*"device_class": *"\([^"]*\)".*/\1/p' "$results/run.json" | head -n 1)
+if [[ -n $class && -f baselines/$class/ci.json ]]; then
   # Exit 1 is a regression: reported, not a failure of the job.
   "$glint" gate --baseline baselines --results "$results" --json "$results/gate.json" ||
     [[ $? -eq 1 ]]
