@@ -87,8 +87,8 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
                 configResultFromJson(finishConfig(config, baseConfig, references, wallBase));
             const ConfigResult h =
                 configResultFromJson(finishConfig(config, headConfig, references, wallHead));
-            base.configs[config.id] = samplesFromResult(b);
-            head.configs[config.id] = samplesFromResult(h);
+            base.configs[config.id] = samplesFromResult(b, baseConfig);
+            head.configs[config.id] = samplesFromResult(h, headConfig);
             SampleSet baseOne{base.name, base.provenance, base.specName, {}};
             SampleSet headOne{head.name, head.provenance, head.specName, {}};
             baseOne.configs[config.id] = base.configs[config.id];

@@ -5,6 +5,7 @@
 #include "harness/statistics.hpp"
 
 #include <algorithm>
+#include <unistd.h>
 
 namespace glint::harness {
 
@@ -25,6 +26,35 @@ std::vector<double> samplesOf(const json& entry) {
     return entry.at("samples").get<std::vector<double>>();
 }
 
+// Where a configuration's image lives beside its baseline file, relative to the file's folder.
+fs::path imagePath(const std::string& specName, const std::string& id) {
+    return fs::path(specName) / id / "image.exr";
+}
+
+// Copies every finished configuration's image.exr into <class>/<spec>/<id>/, replacing what an
+// earlier update left there only once every copy is done.
+void storeImages(const ResultsFolder& folder, const fs::path& classDirectory) {
+    const fs::path target = classDirectory / folder.specName;
+    const fs::path stage =
+        classDirectory / ("." + folder.specName + ".tmp-" + std::to_string(::getpid()));
+    fs::remove_all(stage);
+    try {
+        for (const auto& [id, result] : folder.configs) {
+            const fs::path image = configDirectory(folder.path, id) / "image.exr";
+            if (result.status != "ok" || !fs::is_regular_file(image))
+                continue;
+            fs::create_directories(stage / id);
+            fs::copy_file(image, stage / id / "image.exr");
+        }
+        fs::remove_all(target);
+        if (fs::exists(stage))
+            fs::rename(stage, target);
+    } catch (const fs::filesystem_error& e) {
+        fs::remove_all(stage);
+        throw InputError(target.string() + ": cannot store the baseline images: " + e.what());
+    }
+}
+
 } // namespace
 
 json baselineJson(const ResultsFolder& folder) {
@@ -32,20 +62,23 @@ json baselineJson(const ResultsFolder& folder) {
     for (const auto& [id, result] : folder.configs) {
         if (result.status != "ok")
             continue;
+        const bool hasImage = fs::is_regular_file(configDirectory(folder.path, id) / "image.exr");
         json passes = json::object();
         for (const PassSamples& pass : result.passes)
             passes[pass.name] = summary(pass.ms);
         json counts = json::object();
         for (const auto& [name, samples] : result.counts)
             counts[name] = summary(samples);
-        configs[id] = {{"exact", result.exact},
-                       {"frame_ms", summary(result.frameMs)},
-                       {"passes", passes},
-                       {"counts", counts},
-                       {"metrics", result.metrics ? *result.metrics : json()},
-                       {"values", result.json.value("values", json())},
-                       {"image_hash", result.imageHash},
-                       {"settings", result.json.value("settings", json::object())}};
+        configs[id] = {
+            {"exact", result.exact},
+            {"frame_ms", summary(result.frameMs)},
+            {"passes", passes},
+            {"counts", counts},
+            {"metrics", result.metrics ? *result.metrics : json()},
+            {"values", result.json.value("values", json())},
+            {"image_hash", result.imageHash},
+            {"image", hasImage ? json(imagePath(folder.specName, id).generic_string()) : json()},
+            {"settings", result.json.value("settings", json::object())}};
     }
     return {{"format", kBaselineFormat},
             {"spec", folder.specName},
@@ -63,6 +96,7 @@ fs::path updateBaseline(const ResultsFolder& folder, const fs::path& root) {
                          ": no finished configuration to take a baseline of");
     const fs::path file = root / folder.provenance.deviceClass / (folder.specName + ".json");
     fs::create_directories(file.parent_path());
+    storeImages(folder, file.parent_path());
     writeTextAtomically(file, baselineJson(folder).dump(2) + "\n");
     return file;
 }
@@ -91,6 +125,11 @@ SampleSet loadBaseline(const fs::path& file) {
                 s.metrics = entry["metrics"];
             s.values = entry.value("values", json());
             s.imageHash = entry.value("image_hash", "");
+            if (entry.contains("image") && entry["image"].is_string()) {
+                const fs::path image = file.parent_path() / entry["image"].get<std::string>();
+                if (fs::is_regular_file(image))
+                    s.image = image;
+            }
             set.configs.emplace(id, std::move(s));
         }
     } catch (const json::exception& e) {
@@ -99,18 +138,41 @@ SampleSet loadBaseline(const fs::path& file) {
     return set;
 }
 
+fs::path findBaselineFile(const fs::path& root, const Provenance& head,
+                          const std::string& specName) {
+    const fs::path own = root / head.deviceClass / (specName + ".json");
+    if (fs::is_regular_file(own))
+        return own;
+    // Another class of the same driver (another CPU): its portable numbers still apply. Folder
+    // names sort, so the choice does not depend on the order the file system lists them in.
+    std::vector<fs::path> candidates;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(root, error))
+        if (fs::is_regular_file(entry.path() / (specName + ".json")))
+            candidates.push_back(entry.path() / (specName + ".json"));
+    std::sort(candidates.begin(), candidates.end());
+    for (const fs::path& file : candidates) {
+        const json data = readJsonFile(file);
+        if (data.value("format", "") == kBaselineFormat && data.contains("provenance") &&
+            driverClassOf(provenanceFromJson(data["provenance"])) == driverClassOf(head))
+            return file;
+    }
+    return {};
+}
+
 SampleSet loadBase(const fs::path& path, const SampleSet& head) {
     if (isResultsFolder(path))
         return samplesFromResults(loadResults(path));
     if (fs::is_regular_file(path))
         return loadBaseline(path);
     if (fs::is_directory(path)) {
-        const fs::path file = path / head.provenance.deviceClass / (head.specName + ".json");
-        if (!fs::is_regular_file(file))
-            throw InputError(path.string() + ": no baseline for device class " +
-                             head.provenance.deviceClass + " and spec " + head.specName +
-                             " (expected " + file.string() +
-                             "; create it with `glint baseline update --from DIR`)");
+        const fs::path file = findBaselineFile(path, head.provenance, head.specName);
+        if (file.empty())
+            throw InputError(
+                path.string() + ": no baseline of spec " + head.specName + " for driver class " +
+                driverClassOf(head.provenance) + " (expected " +
+                (path / head.provenance.deviceClass / (head.specName + ".json")).string() +
+                "; create it with `glint baseline update --from DIR`)");
         return loadBaseline(file);
     }
     throw InputError(path.string() + ": neither a results folder nor a baseline file");

@@ -2,9 +2,12 @@
 
 #include "core/error.hpp"
 #include "harness/statistics.hpp"
+#include "image/compare.hpp"
+#include "image/image_io.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace glint::harness {
 
@@ -24,6 +27,8 @@ const char* toString(Verdict verdict) {
         return "regression";
     case Verdict::Unknown:
         return "unknown";
+    case Verdict::Changed:
+        return "changed";
     }
     return "?";
 }
@@ -35,12 +40,21 @@ int GateReport::count(Verdict verdict) const {
 }
 
 Verdict GateReport::overall() const {
-    if (count(Verdict::Regression) > 0)
-        return Verdict::Regression;
-    return count(Verdict::Unknown) > 0 ? Verdict::Unknown : Verdict::Pass;
+    for (const Verdict verdict : {Verdict::Regression, Verdict::Changed, Verdict::Unknown})
+        if (count(verdict) > 0)
+            return verdict;
+    return Verdict::Pass;
 }
 
-ConfigSamples samplesFromResult(const ConfigResult& result) {
+std::map<std::string, double> GateReport::detectableByPass() const {
+    std::map<std::string, double> worst;
+    for (const Comparison& c : comparisons)
+        if (c.kind == "time" && !std::isnan(c.detectable))
+            worst[c.metric] = std::max(worst[c.metric], c.detectable);
+    return worst;
+}
+
+ConfigSamples samplesFromResult(const ConfigResult& result, const std::filesystem::path& dir) {
     ConfigSamples s;
     s.id = result.id;
     s.ok = result.status == "ok";
@@ -52,6 +66,8 @@ ConfigSamples samplesFromResult(const ConfigResult& result) {
     s.metrics = result.metrics;
     s.values = result.json.value("values", json());
     s.imageHash = result.imageHash;
+    if (!dir.empty() && std::filesystem::is_regular_file(dir / "image.exr"))
+        s.image = dir / "image.exr";
     return s;
 }
 
@@ -61,7 +77,7 @@ SampleSet samplesFromResults(const ResultsFolder& folder) {
     set.provenance = folder.provenance;
     set.specName = folder.specName;
     for (const auto& [id, result] : folder.configs)
-        set.configs.emplace(id, samplesFromResult(result));
+        set.configs.emplace(id, samplesFromResult(result, configDirectory(folder.path, id)));
     return set;
 }
 
@@ -100,23 +116,31 @@ Comparison compareTiming(const std::vector<double>& base, const std::vector<doub
     } else {
         c.pValue = mannWhitneyU(base, head).pValue;
     }
+    c.detectable = detectableSlowdown(base, head, c.paired, interval, options.confidence,
+                                      options.alpha, options.power);
     const double limit = 1.0 + c.threshold;
     const bool significant = c.pValue < options.alpha && (c.low > 1.0 || c.high < 1.0);
+    // A pass needs the power to have seen a slowdown of the threshold, not only no sign of one.
+    const bool couldDetect = c.detectable <= c.threshold;
     if (significant && c.ratio > limit && c.low > 1.0) {
         c.verdict = Verdict::Regression;
         c.note = "slower beyond the threshold";
-    } else if (significant) {
+    } else if (significant && c.ratio < 1.0) {
         c.verdict = Verdict::Pass;
-        c.note = c.ratio < 1.0 ? "faster" : "slower, within the threshold";
-    } else if (c.high <= limit) {
+        c.note = "faster";
+    } else if ((significant || c.high <= limit) && couldDetect) {
         c.verdict = Verdict::Pass;
-        c.note = "no significant change";
+        c.note = significant ? "slower, within the threshold" : "no significant change";
     } else if (std::min(c.baseSamples, c.headSamples) < options.minSamples) {
         c.verdict = Verdict::Unknown;
         c.note = "too few samples";
     } else {
         c.verdict = Verdict::Unknown;
-        c.note = "too noisy to rule out a change over the threshold";
+        c.note = std::isfinite(c.detectable)
+                     ? "too noisy: could detect only slowdowns of " +
+                           std::to_string(static_cast<int>(std::ceil(100.0 * c.detectable))) +
+                           "% or more"
+                     : "too few samples for the test's level";
     }
     return c;
 }
@@ -208,25 +232,130 @@ void compareQuality(const ConfigSamples& base, const ConfigSamples& head,
     }
 }
 
+// Head's image against base's, beside the reference scores: an image that moved is news even
+// when it moved toward the reference.
+void compareImageChange(const ConfigSamples& base, const ConfigSamples& head,
+                        const GateOptions& options, std::vector<Comparison>& out) {
+    if (head.exact || head.imageHash.empty() || base.imageHash.empty())
+        return; // exact configurations gate their hash as a regression instead
+    Comparison c{.config = head.id, .kind = "image", .metric = "change"};
+    c.threshold = options.changeFlip;
+    if (base.imageHash == head.imageHash) {
+        c.note = "bit-identical";
+        out.push_back(c);
+        return;
+    }
+    if (base.image.empty() || head.image.empty()) {
+        c.verdict = Verdict::Changed;
+        c.note = "image hash changed (" + base.imageHash + " -> " + head.imageHash +
+                 "); no base image to measure by how much";
+        out.push_back(c);
+        return;
+    }
+    try {
+        const image::Image baseImage = image::readImage(base.image);
+        const image::Image headImage = image::readImage(head.image);
+        if (baseImage.width != headImage.width || baseImage.height != headImage.height) {
+            c.verdict = Verdict::Changed;
+            c.note = "image size changed";
+            out.push_back(c);
+            return;
+        }
+        const image::Comparison diff = image::compareImages(baseImage, headImage,
+                                                            {.range = image::DynamicRange::Hdr,
+                                                             .welchAlpha = options.alpha,
+                                                             .referenceName = base.image.string(),
+                                                             .testName = head.image.string()});
+        c.head = diff.flip.mean;
+        c.ratio = c.low = c.high = 1.0;
+        const bool flipChanged = diff.flip.mean > options.changeFlip;
+        // Monte Carlo images: a block whose mean moved beyond both sides' noise, too.
+        const bool meanMoved = !diff.welch || diff.welch->rejectedBlocks > 0;
+        char text[160];
+        std::snprintf(text, sizeof text, "HDR-FLIP head vs base %.5f", diff.flip.mean);
+        c.note = text;
+        if (diff.welch)
+            c.note += ", Welch: " + std::to_string(diff.welch->rejectedBlocks) + " of " +
+                      std::to_string(diff.welch->testedBlocks) + " blocks moved";
+        c.verdict = flipChanged && meanMoved ? Verdict::Changed : Verdict::Pass;
+        c.note =
+            (c.verdict == Verdict::Changed ? "image changed: " : "within the noise: ") + c.note;
+    } catch (const InputError& e) {
+        c.verdict = Verdict::Unknown;
+        c.note = std::string("cannot compare the images: ") + e.what();
+    }
+    out.push_back(c);
+}
+
+double thresholdFor(const GateOptions& options, const std::string& name) {
+    const auto it = options.passThresholdPct.find(name);
+    return it == options.passThresholdPct.end() ? options.thresholdPct : it->second;
+}
+
+void compareTimings(const ConfigSamples& base, const ConfigSamples& head,
+                    const GateOptions& options, std::vector<Comparison>& out) {
+    Comparison frame =
+        compareTiming(base.frameMs, head.frameMs, thresholdFor(options, "frame"), options);
+    frame.config = head.id;
+    frame.metric = "frame";
+    out.push_back(frame);
+    for (const auto& [pass, samples] : head.passMs) {
+        const auto found = base.passMs.find(pass);
+        if (found == base.passMs.end()) {
+            out.push_back({.config = head.id,
+                           .kind = "time",
+                           .metric = pass,
+                           .verdict = Verdict::Pass,
+                           .note = "new pass (not in the base)"});
+            continue;
+        }
+        Comparison c = compareTiming(found->second, samples, thresholdFor(options, pass), options);
+        c.config = head.id;
+        c.metric = pass;
+        out.push_back(c);
+    }
+}
+
+void compareCounts(const ConfigSamples& base, const ConfigSamples& head, const GateOptions& options,
+                   std::vector<Comparison>& out) {
+    for (const auto& [counter, samples] : head.counts) {
+        if (counter.rfind("process/", 0) == 0 && !options.compareCountsOfProcess)
+            continue;
+        const auto found = base.counts.find(counter);
+        if (found == base.counts.end() || samples.empty() || found->second.empty())
+            continue;
+        Comparison c = compareCount(found->second, samples, options.countThresholdPct);
+        c.config = head.id;
+        c.metric = counter;
+        out.push_back(c);
+    }
+}
+
 } // namespace
 
 GateReport runGate(const SampleSet& base, const SampleSet& head, const GateOptions& options) {
-    if (!base.provenance.deviceClass.empty() && !head.provenance.deviceClass.empty() &&
-        base.provenance.deviceClass != head.provenance.deviceClass)
-        throw InputError("device classes differ: " + base.name + " is " +
-                         base.provenance.deviceClass + ", " + head.name + " is " +
-                         head.provenance.deviceClass +
-                         "; timings of different devices or "
-                         "drivers are never compared");
+    const std::string& baseDriver = driverClassOf(base.provenance);
+    const std::string& headDriver = driverClassOf(head.provenance);
+    if (!baseDriver.empty() && !headDriver.empty() && baseDriver != headDriver)
+        throw InputError("driver classes differ: " + base.name + " is " + baseDriver + ", " +
+                         head.name + " is " + headDriver +
+                         "; numbers of different devices or drivers are never compared");
     GateReport report;
     report.baseName = base.name;
     report.headName = head.name;
     report.baseProvenance = base.provenance;
     report.headProvenance = head.provenance;
-    const auto thresholdFor = [&](const std::string& name) {
-        const auto it = options.passThresholdPct.find(name);
-        return it == options.passThresholdPct.end() ? options.thresholdPct : it->second;
-    };
+    const std::string& baseClass = base.provenance.deviceClass;
+    const std::string& headClass = head.provenance.deviceClass;
+    if (!baseClass.empty() && !headClass.empty() && baseClass != headClass) {
+        report.timingsCompared = false;
+        report.timingsNote = "timings not compared: the base ran on " + baseClass +
+                             ", this run on " + headClass +
+                             " (another CPU or thread count); counts, images and quality were "
+                             "compared; to compare timings, make a baseline of this class: "
+                             "`glint baseline update --from " +
+                             head.name + "`";
+    }
     for (const auto& [id, h] : head.configs) {
         const auto found = base.configs.find(id);
         if (found == base.configs.end()) {
@@ -246,37 +375,11 @@ GateReport runGate(const SampleSet& base, const SampleSet& head, const GateOptio
                                           .note = "configuration failed"});
             continue;
         }
-        Comparison frame = compareTiming(b.frameMs, h.frameMs, thresholdFor("frame"), options);
-        frame.config = id;
-        frame.metric = "frame";
-        report.comparisons.push_back(frame);
-        for (const auto& [pass, samples] : h.passMs) {
-            const auto bp = b.passMs.find(pass);
-            if (bp == b.passMs.end()) {
-                report.comparisons.push_back({.config = id,
-                                              .kind = "time",
-                                              .metric = pass,
-                                              .verdict = Verdict::Pass,
-                                              .note = "new pass (not in the base)"});
-                continue;
-            }
-            Comparison c = compareTiming(bp->second, samples, thresholdFor(pass), options);
-            c.config = id;
-            c.metric = pass;
-            report.comparisons.push_back(c);
-        }
-        for (const auto& [counter, samples] : h.counts) {
-            if (counter.rfind("process/", 0) == 0 && !options.compareCountsOfProcess)
-                continue;
-            const auto bc = b.counts.find(counter);
-            if (bc == b.counts.end() || samples.empty() || bc->second.empty())
-                continue;
-            Comparison c = compareCount(bc->second, samples, options.countThresholdPct);
-            c.config = id;
-            c.metric = counter;
-            report.comparisons.push_back(c);
-        }
+        if (report.timingsCompared)
+            compareTimings(b, h, options, report.comparisons);
+        compareCounts(b, h, options, report.comparisons);
         compareQuality(b, h, options, report.comparisons);
+        compareImageChange(b, h, options, report.comparisons);
     }
     return report;
 }

@@ -64,8 +64,31 @@ std::string xmlEscape(const std::string& text) {
 std::string summaryLine(const GateReport& report) {
     return std::string(toString(report.overall())) + ": " +
            std::to_string(report.count(Verdict::Regression)) + " regression(s), " +
+           std::to_string(report.count(Verdict::Changed)) + " changed, " +
            std::to_string(report.count(Verdict::Unknown)) + " unknown, " +
-           std::to_string(report.count(Verdict::Pass)) + " pass";
+           std::to_string(report.count(Verdict::Pass)) + " pass" +
+           (report.timingsCompared ? "" : "; timings not compared (another device class)");
+}
+
+// "8.2%", or what stands in for a slowdown the run could not detect at any size.
+std::string percent(double detectable) {
+    return std::isfinite(detectable) ? format("%.1f%%", 100.0 * detectable)
+                                     : std::string("none (too few samples)");
+}
+
+json detectableJson(double detectable) {
+    if (std::isnan(detectable))
+        return nullptr;
+    return std::isfinite(detectable) ? json(detectable) : json("unreachable");
+}
+
+// "this run could detect slowdowns of X or more", per pass.
+std::string detectableLines(const GateReport& report, const char* prefix) {
+    std::string out;
+    for (const auto& [pass, detectable] : report.detectableByPass())
+        out += std::string(prefix) + pass + ": this run could detect slowdowns of " +
+               percent(detectable) + (std::isfinite(detectable) ? " or more" : "") + "\n";
+    return out;
 }
 
 } // namespace
@@ -84,6 +107,9 @@ std::string gateTable(const GateReport& report, bool onlyInteresting) {
                       change(c).c_str(), values(c).c_str(), c.note.c_str());
         out << line;
     }
+    if (!report.timingsCompared)
+        out << report.timingsNote << "\n";
+    out << detectableLines(report, "  ");
     out << summaryLine(report) << "\n";
     return out.str();
 }
@@ -103,9 +129,13 @@ json gateJson(const GateReport& report) {
                                {"p_value", number(c.pValue)},
                                {"paired", c.paired},
                                {"threshold", c.threshold},
+                               {"detectable_slowdown", detectableJson(c.detectable)},
                                {"base_samples", c.baseSamples},
                                {"head_samples", c.headSamples},
                                {"note", c.note}});
+    json detectable = json::object();
+    for (const auto& [pass, value] : report.detectableByPass())
+        detectable[pass] = detectableJson(value);
     return {{"format", "glint-gate-1"},
             {"verdict", toString(report.overall())},
             {"base", {{"name", report.baseName}, {"provenance", toJson(report.baseProvenance)}}},
@@ -113,27 +143,34 @@ json gateJson(const GateReport& report) {
             {"counts",
              {{"pass", report.count(Verdict::Pass)},
               {"regression", report.count(Verdict::Regression)},
+              {"changed", report.count(Verdict::Changed)},
               {"unknown", report.count(Verdict::Unknown)}}},
+            {"detectable_by_pass", detectable},
+            {"timings",
+             {{"compared", report.timingsCompared},
+              {"note", report.timingsCompared ? json() : json(report.timingsNote)}}},
             {"comparisons", comparisons}};
 }
 
 std::string gateJUnit(const GateReport& report) {
     std::ostringstream out;
+    // Unknown and changed are neither a pass nor a failure: skipped, with the reason.
+    const int notDecided = report.count(Verdict::Unknown) + report.count(Verdict::Changed);
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<testsuites name=\"glint gate\" tests=\"" << report.comparisons.size()
-        << "\" failures=\"" << report.count(Verdict::Regression) << "\" skipped=\""
-        << report.count(Verdict::Unknown) << "\">\n"
+        << "\" failures=\"" << report.count(Verdict::Regression) << "\" skipped=\"" << notDecided
+        << "\">\n"
         << "  <testsuite name=\"glint gate\" tests=\"" << report.comparisons.size()
-        << "\" failures=\"" << report.count(Verdict::Regression) << "\" skipped=\""
-        << report.count(Verdict::Unknown) << "\">\n";
+        << "\" failures=\"" << report.count(Verdict::Regression) << "\" skipped=\"" << notDecided
+        << "\">\n";
     for (const Comparison& c : report.comparisons) {
         out << "    <testcase classname=\"" << xmlEscape(c.config) << "\" name=\""
             << xmlEscape(c.kind + ":" + c.metric) << "\">";
         const std::string detail = xmlEscape(change(c) + " " + values(c) + " " + c.note);
         if (c.verdict == Verdict::Regression)
             out << "<failure message=\"" << detail << "\"/>";
-        else if (c.verdict == Verdict::Unknown)
-            out << "<skipped message=\"" << detail << "\"/>";
+        else if (c.verdict == Verdict::Unknown || c.verdict == Verdict::Changed)
+            out << "<skipped message=\"" << toString(c.verdict) << ": " << detail << "\"/>";
         out << "</testcase>\n";
     }
     out << "  </testsuite>\n</testsuites>\n";
@@ -145,6 +182,7 @@ std::string gateMarkdown(const GateReport& report) {
     const Verdict overall = report.overall();
     const char* icon = overall == Verdict::Pass         ? ":white_check_mark:"
                        : overall == Verdict::Regression ? ":x:"
+                       : overall == Verdict::Changed    ? ":eyes:"
                                                         : ":grey_question:";
     out << "### glint perf gate " << icon << " " << summaryLine(report) << "\n\n"
         << "Base `" << report.baseProvenance.commit.substr(0, 12)
@@ -152,6 +190,10 @@ std::string gateMarkdown(const GateReport& report) {
         << report.headProvenance.commit.substr(0, 12)
         << (report.headProvenance.dirty ? "+dirty" : "") << "` on " << report.headProvenance.device
         << " (" << report.headProvenance.deviceClass << ").\n\n";
+    if (!report.timingsCompared)
+        out << "**" << report.timingsNote << ".**\n\n";
+    else
+        out << detectableLines(report, "- ") << "\n";
     int shown = 0;
     for (const Comparison& c : report.comparisons) {
         if (c.verdict == Verdict::Pass)

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <ctime>
@@ -22,7 +23,9 @@ json toJson(const Provenance& p) {
             {"device", p.device},
             {"driver", p.driver},
             {"device_class", p.deviceClass},
+            {"driver_class", p.driverClass},
             {"cpu", p.cpu},
+            {"cpu_threads", p.cpuThreads},
             {"date", p.date}};
 }
 
@@ -36,7 +39,9 @@ Provenance provenanceFromJson(const json& j) {
     p.device = j.value("device", "");
     p.driver = j.value("driver", "");
     p.deviceClass = j.value("device_class", "");
+    p.driverClass = j.value("driver_class", "");
     p.cpu = j.value("cpu", "");
+    p.cpuThreads = j.value("cpu_threads", 0);
     p.date = j.value("date", "");
     return p;
 }
@@ -54,23 +59,31 @@ std::vector<std::string> provenanceDifferences(const Provenance& a, const Proven
     check("device", a.device, b.device);
     check("driver", a.driver, b.driver);
     check("device_class", a.deviceClass, b.deviceClass);
+    check("driver_class", a.driverClass, b.driverClass);
     check("cpu", a.cpu, b.cpu);
+    check("cpu_threads", std::to_string(a.cpuThreads), std::to_string(b.cpuThreads));
     return differences;
 }
 
-std::string deviceClassOf(const std::string& deviceName, const std::string& driverInfo) {
-    const auto slug = [](const std::string& text) {
-        std::string out;
-        for (char c : text) {
-            if (std::isalnum(static_cast<unsigned char>(c)) || c == '.')
-                out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-            else if (!out.empty() && out.back() != '-')
-                out += '-';
-        }
-        while (!out.empty() && out.back() == '-')
-            out.pop_back();
-        return out.empty() ? std::string("unknown") : out;
-    };
+namespace {
+
+// Lower-case letters, digits and dots; every other run of characters becomes one '-'.
+std::string slug(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (std::isalnum(static_cast<unsigned char>(c)) || c == '.')
+            out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        else if (!out.empty() && out.back() != '-')
+            out += '-';
+    }
+    while (!out.empty() && out.back() == '-')
+        out.pop_back();
+    return out.empty() ? std::string("unknown") : out;
+}
+
+} // namespace
+
+std::string driverClassOf(const std::string& deviceName, const std::string& driverInfo) {
     std::string device = deviceName.substr(0, deviceName.find('('));
     // Driver: its name and major.minor version ("Mesa 22.3.6 (LLVM 15.0.6)" -> "mesa-22.3").
     std::string driver = driverInfo.substr(0, driverInfo.find('('));
@@ -81,16 +94,12 @@ std::string deviceClassOf(const std::string& deviceName, const std::string& driv
     return slug(device) + "-" + slug(driver);
 }
 
-std::string cpuModel() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) {
-            const auto colon = line.find(':');
-            if (colon != std::string::npos)
-                return line.substr(line.find_first_not_of(' ', colon + 1));
-        }
-    return "unknown";
+std::string cpuDeviceClassOf(const std::string& driverClass, const std::string& cpuModel,
+                             int threads) {
+    // "(R)", "(TM)" and "CPU" say nothing about the model.
+    static const std::regex noise(R"(\((R|TM|r|tm)\)|\bCPU\b)");
+    const std::string model = std::regex_replace(cpuModel, noise, " ");
+    return driverClass + "-" + slug(model) + "-" + std::to_string(std::max(threads, 1)) + "cpu";
 }
 
 std::string utcNowIso() {

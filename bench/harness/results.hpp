@@ -23,9 +23,15 @@ struct Provenance {
     std::string version;
     std::string device;
     std::string driver;
+    // What a timing is compared within: the driver class, and on a CPU device also the CPU
+    // model and the threads that render ("llvmpipe-mesa-22.3-amd-epyc-2cpu").
     std::string deviceClass;
+    // The device and driver only ("llvmpipe-mesa-22.3"): counts, image hashes and quality are
+    // compared within it, whatever the CPU.
+    std::string driverClass;
     std::string cpu;
-    std::string date; // ISO 8601, UTC
+    int cpuThreads = 0; // threads of a CPU device; 0 for a GPU
+    std::string date;   // ISO 8601, UTC
 };
 
 nlohmann::json toJson(const Provenance& provenance);
@@ -36,9 +42,19 @@ std::vector<std::string> provenanceDifferences(const Provenance& a, const Proven
 
 // "llvmpipe-mesa-22.3": the device name up to its first parenthesis and the driver's name and
 // major.minor version, so numbers from different devices or drivers are never compared.
-std::string deviceClassOf(const std::string& deviceName, const std::string& driverInfo);
+std::string driverClassOf(const std::string& deviceName, const std::string& driverInfo);
 
-std::string cpuModel();  // from /proc/cpuinfo
+// A CPU device's class: its driver class, the CPU model and the rendering threads
+// ("llvmpipe-mesa-22.3" + "AMD EPYC 7B13" + 2 -> "llvmpipe-mesa-22.3-amd-epyc-7b13-2cpu").
+std::string cpuDeviceClassOf(const std::string& driverClass, const std::string& cpuModel,
+                             int threads);
+
+// The class a provenance's timings may be compared within; older files without a driver class
+// named only the driver.
+inline const std::string& driverClassOf(const Provenance& provenance) {
+    return provenance.driverClass.empty() ? provenance.deviceClass : provenance.driverClass;
+}
+
 std::string utcNowIso(); // 2026-01-31T12:34:56Z
 
 struct PassSamples {

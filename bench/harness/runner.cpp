@@ -3,6 +3,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
+#include "core/host_cpu.hpp"
 #include "core/progress.hpp"
 #include "core/version.hpp"
 #include "harness/benchmark_json.hpp"
@@ -45,7 +46,7 @@ std::string captureOutput(const RenderTarget& target, std::vector<std::string> a
     args.insert(args.begin(), target.binary.string());
     const fs::path log =
         fs::temp_directory_path() / ("glint-capture-" + std::to_string(::getpid()) + ".txt");
-    const ChildResult result = runChild(args, log);
+    const ChildResult result = runChild(args, log, target.environment);
     std::ifstream in(log);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     fs::remove(log);
@@ -112,7 +113,14 @@ Provenance collectProvenance(const RenderTarget& target) {
             if (d.value("chosen", false)) {
                 p.device = d.value("name", "");
                 p.driver = d.value("driver_name", "") + " " + d.value("driver_info", "");
-                p.deviceClass = deviceClassOf(p.device, d.value("driver_info", ""));
+                p.driverClass = driverClassOf(p.device, d.value("driver_info", ""));
+                p.deviceClass = p.driverClass;
+                // The child's view: its environment may set the threads (LP_NUM_THREADS).
+                if (d.contains("cpu_threads")) {
+                    p.cpuThreads = d.at("cpu_threads").get<int>();
+                    p.deviceClass =
+                        cpuDeviceClassOf(p.driverClass, d.value("cpu_model", ""), p.cpuThreads);
+                }
             }
     } catch (const json::exception& e) {
         throw InputError("cannot read `glint devices --json`: " + std::string(e.what()));

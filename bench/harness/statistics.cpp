@@ -238,4 +238,61 @@ RatioInterval bootstrapPairedMedianRatio(const std::vector<double>& base,
     return percentileInterval(median(pairRatios), medians, confidence);
 }
 
+namespace {
+
+// Inverse of the standard normal distribution function (bisection on erfc: exact enough for
+// quantiles of a power calculation and free of tables).
+double normalQuantile(double p) {
+    double low = -10.0, high = 10.0;
+    for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (low + high);
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? low : high) = mid;
+    }
+    return 0.5 * (low + high);
+}
+
+} // namespace
+
+double smallestPValue(int m, int n, bool paired) {
+    if (m <= 0 || n <= 0)
+        return 1.0;
+    if (paired)
+        return std::min(1.0, 2.0 * std::ldexp(1.0, -std::min(m, n)));
+    double arrangements = 1.0; // C(m + n, m)
+    for (int i = 1; i <= m; ++i)
+        arrangements = arrangements * double(n + i) / double(i);
+    return std::min(1.0, 2.0 / arrangements);
+}
+
+double detectableSlowdown(const std::vector<double>& base, const std::vector<double>& head,
+                          bool paired, const RatioInterval& interval, double confidence,
+                          double alpha, double power) {
+    const int m = static_cast<int>(base.size()), n = static_cast<int>(head.size());
+    if (smallestPValue(m, n, paired) >= alpha || !(interval.low > 0.0) ||
+        !std::isfinite(interval.high))
+        return INFINITY;
+    // The median's standard error from the MAD: sqrt(pi / 2) * 1.4826 * MAD / sqrt(n).
+    const auto medianError = [](const std::vector<double>& logs) {
+        return 1.2533 * 1.4826 * medianAbsoluteDeviation(logs) / std::sqrt(double(logs.size()));
+    };
+    const auto logs = [](const std::vector<double>& values) {
+        std::vector<double> out;
+        for (double v : values)
+            out.push_back(std::log(v));
+        return out;
+    };
+    double robustError = 0.0;
+    if (paired) {
+        std::vector<double> logRatios;
+        for (std::size_t i = 0; i < base.size() && i < head.size(); ++i)
+            logRatios.push_back(std::log(head[i] / base[i]));
+        robustError = medianError(logRatios);
+    } else {
+        robustError = std::hypot(medianError(logs(base)), medianError(logs(head)));
+    }
+    const double zInterval = normalQuantile(0.5 + 0.5 * confidence);
+    const double intervalError = std::log(interval.high / interval.low) / (2.0 * zInterval);
+    return std::expm1((zInterval + normalQuantile(power)) * std::max(intervalError, robustError));
+}
+
 } // namespace glint::harness

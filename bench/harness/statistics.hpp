@@ -56,4 +56,17 @@ RatioInterval bootstrapPairedMedianRatio(const std::vector<double>& base,
                                          const std::vector<double>& head, double confidence = 0.99,
                                          int resamples = 2000, std::uint64_t seed = 0x5eedf00dull);
 
+// The smallest rank-test p-value `m` and `n` samples can reach (unpaired: 2 / C(m+n, m);
+// paired, m == n pairs: 2 / 2^n): below `alpha` is needed to call any change at all.
+double smallestPValue(int m, int n, bool paired);
+
+// The smallest relative slowdown (0.08 = 8%) that a comparison of these samples would call with
+// probability `power`: the standard error of the log median ratio, the larger of the one the
+// bootstrap interval's width implies (at `confidence`) and the one the samples' MAD implies
+// (the percentile bootstrap of a median runs narrow at a few samples), times the quantiles of
+// both; +infinity when the rank test with these sample counts cannot reach `alpha`.
+double detectableSlowdown(const std::vector<double>& base, const std::vector<double>& head,
+                          bool paired, const RatioInterval& interval, double confidence,
+                          double alpha, double power = 0.95);
+
 } // namespace glint::harness

@@ -19,10 +19,11 @@ struct GateArguments {
     std::string baseline, results;
     std::string baseBinary, headBinary, spec, out, filter;
     int repetitions = 0, step = 2, maxRepetitions = 12, device = -1;
-    double threshold = 5.0, countThreshold = 1.0, alpha = 0.01, confidence = 0.99, minMs = 0.5;
+    double threshold = 5.0, countThreshold = 1.0, alpha = 0.01, confidence = 0.99, minMs = 0.5,
+           changeFlip = 1e-3;
     std::vector<std::string> passThresholds, metrics, tolerances, headEnvironment;
     std::string json, junit, markdown;
-    bool strict = false, all = false, instructions = false;
+    bool strict = false, all = false, instructions = false, failOnChange = false;
 };
 
 // "name=value" -> (name, value); InputError naming the option otherwise.
@@ -52,6 +53,7 @@ harness::GateOptions gateOptions(const GateArguments& args,
     options.alpha = args.alpha;
     options.confidence = args.confidence;
     options.minMs = args.minMs;
+    options.changeFlip = args.changeFlip;
     options.compareCountsOfProcess = args.instructions;
     for (const std::string& text : args.passThresholds) {
         const auto [pass, value] = splitAssignment(text, "--pass-threshold");
@@ -81,13 +83,13 @@ int report(const harness::GateReport& gate, const GateArguments& args) {
         writeTextAtomically(args.junit, harness::gateJUnit(gate));
     if (!args.markdown.empty())
         writeTextAtomically(args.markdown, harness::gateMarkdown(gate));
-    const harness::Verdict verdict = gate.overall();
-    if (verdict == harness::Verdict::Regression)
-        throw CheckFailed(std::to_string(gate.count(harness::Verdict::Regression)) +
-                          " regression(s)");
-    if (verdict == harness::Verdict::Unknown && args.strict)
-        throw CheckFailed(std::to_string(gate.count(harness::Verdict::Unknown)) +
-                          " comparison(s) too noisy to tell (--strict)");
+    if (const int n = gate.count(harness::Verdict::Regression); n > 0)
+        throw CheckFailed(std::to_string(n) + " regression(s)");
+    if (const int n = gate.count(harness::Verdict::Changed); n > 0 && args.failOnChange)
+        throw CheckFailed(std::to_string(n) + " changed image(s) (--fail-on-change; approve "
+                                              "them with `glint baseline update`)");
+    if (const int n = gate.count(harness::Verdict::Unknown); n > 0 && args.strict)
+        throw CheckFailed(std::to_string(n) + " comparison(s) too noisy to tell (--strict)");
     return 0;
 }
 
@@ -182,6 +184,12 @@ void registerGateCommand(CLI::App& app) {
     command->add_option("--junit", args->junit, "write JUnit XML");
     command->add_option("--markdown", args->markdown, "write a Markdown summary");
     command->add_flag("--strict", args->strict, "exit 1 on unknown comparisons too");
+    command
+        ->add_option("--change-flip", args->changeFlip,
+                     "mean HDR-FLIP of head vs base above which an image is changed")
+        ->capture_default_str();
+    command->add_flag("--fail-on-change", args->failOnChange,
+                      "exit 1 when an image changed (approve with a baseline update)");
     command->add_flag("--all", args->all, "print passing comparisons too");
     command->callback([args] { runGateCommand(*args); });
 }

@@ -4,6 +4,7 @@
 #include "core/version.hpp"
 #include "image/image_io.hpp"
 #include "pipeline/frame_loop.hpp"
+#include "pipeline/injection.hpp"
 #include "pipeline/timings_report.hpp"
 #include "scene/content_hash.hpp"
 #include "scene/loader.hpp"
@@ -44,6 +45,7 @@ void run(const RenderOptions& options) {
         std::cout << settings.describe();
         return;
     }
+    applyInjectedDefaults(settings); // test hook: a build with other defaults
     for (const std::string& assignment : options.settings)
         settings.assign(assignment);
     if (options.out.empty())

@@ -115,4 +115,20 @@ void applyInjectedBias(image::Image& image) {
     }
 }
 
+void applyInjectedDefaults(Settings& settings) {
+    const char* value = std::getenv("GLINT_INJECT_DEFAULTS");
+    if (!value || !*value)
+        return;
+    std::string list = value;
+    for (std::size_t start = 0; start <= list.size();) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        try {
+            settings.assign(list.substr(start, comma - start));
+        } catch (const InputError& e) {
+            throw InputError(std::string("GLINT_INJECT_DEFAULTS: ") + e.what());
+        }
+        start = comma + 1;
+    }
+}
+
 } // namespace glint

@@ -10,12 +10,15 @@
 //       process, where a calibration under a changing load would vary it.
 //   GLINT_INJECT_BIAS=<factor>  multiplies the R, G and B of the output image by <factor>
 //       (e.g. 1.03: everything 3% too bright).
+//   GLINT_INJECT_DEFAULTS=<key>=<value>[,<key>=<value>...]  changes setting defaults before
+//       --set applies, as a build with other defaults would (e.g. ao.radius=0.8).
 // A malformed value is an InputError naming the variable.
 
 #include "gpu/context.hpp"
 #include "gpu/pipelines.hpp"
 #include "gpu/resources.hpp"
 #include "image/image.hpp"
+#include "pipeline/settings.hpp"
 
 #include <memory>
 #include <optional>
@@ -43,5 +46,9 @@ private:
 
 // Applies GLINT_INJECT_BIAS to the R, G, B channels of `image`, if set.
 void applyInjectedBias(image::Image& image);
+
+// Applies GLINT_INJECT_DEFAULTS to `settings`, if set (InputError naming the variable for an
+// unknown key or a bad value).
+void applyInjectedDefaults(Settings& settings);
 
 } // namespace glint

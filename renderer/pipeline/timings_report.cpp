@@ -1,5 +1,6 @@
 #include "pipeline/timings_report.hpp"
 
+#include "core/host_cpu.hpp"
 #include "core/version.hpp"
 
 #include <algorithm>
@@ -56,14 +57,20 @@ json summaryEntry(const std::string& name, const std::vector<double>& samples) {
 } // namespace
 
 json deviceJson(const gpu::DeviceInfo& device) {
-    return {{"index", device.index},
-            {"name", device.name},
-            {"type", device.type},
-            {"driver_name", device.driverName},
-            {"driver_info", device.driverInfo},
-            {"api_version", device.apiVersion},
-            {"vendor_id", device.vendorId},
-            {"device_id", device.deviceId}};
+    json entry = {{"index", device.index},
+                  {"name", device.name},
+                  {"type", device.type},
+                  {"driver_name", device.driverName},
+                  {"driver_info", device.driverInfo},
+                  {"api_version", device.apiVersion},
+                  {"vendor_id", device.vendorId},
+                  {"device_id", device.deviceId}};
+    // A CPU device's speed is the host's: its model and the threads that render.
+    if (device.type == "cpu") {
+        entry["cpu_model"] = cpuModel();
+        entry["cpu_threads"] = cpuDeviceThreads();
+    }
+    return entry;
 }
 
 json timingsJson(const gpu::DeviceInfo& device, vk::Extent2D extent, const json& settings,

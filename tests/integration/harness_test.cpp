@@ -241,6 +241,67 @@ TEST(HarnessSweep, ShardsMergeAndGate) {
         << "a copy of a recorded run is not recorded again";
 }
 
+// On a CPU device the class names the threads that render; what the gate compares across
+// classes (counts, image hashes) must not depend on them. Hybrid picapica (shadow and AO rays,
+// TAA) and the path tracer, rendered with 1 and with 4 lavapipe threads.
+TEST(HarnessPortability, CountsAndImagesDoNotDependOnTheThreads) {
+    const fs::path dir = scratchDirectory();
+    const fs::path spec = dir / "portable.json";
+    writeJson(spec, {{"name", "portable"},
+                     {"references", GLINT_SOURCE_DIR "/baselines/references"},
+                     {"frames", 3},
+                     {"warmup", 1},
+                     {"repetitions", 1},
+                     {"groups",
+                      {{{"name", "hybrid"},
+                        {"scenes", {"picapica"}},
+                        {"resolutions", {"64x36"}},
+                        {"mode", "hybrid"}},
+                       {{"name", "pathtrace"},
+                        {"scenes", {"cornell"}},
+                        {"resolutions", {"64x36"}},
+                        {"mode", "pathtrace"}}}}});
+    for (const char* threads : {"1", "4"}) {
+        const Result r = runGlint("sweep --spec " + spec.string() + " --out " +
+                                      (dir / (std::string("t") + threads)).string(),
+                                  std::string("LP_NUM_THREADS=") + threads);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    const json one = readJson(dir / "t1" / "run.json")["provenance"];
+    const json four = readJson(dir / "t4" / "run.json")["provenance"];
+    EXPECT_EQ(one["cpu_threads"], 1);
+    EXPECT_EQ(four["cpu_threads"], 4);
+    EXPECT_NE(one["device_class"], four["device_class"]);
+    EXPECT_EQ(one["driver_class"], four["driver_class"]);
+    const std::set<std::string> configs = finishedConfigs(dir / "t1");
+    ASSERT_EQ(configs.size(), 2u);
+    for (const std::string& id : configs) {
+        const json a = readJson(dir / "t1" / "configs" / id / "result.json");
+        const json b = readJson(dir / "t4" / "configs" / id / "result.json");
+        EXPECT_EQ(a["image_hash"], b["image_hash"]) << id;
+        EXPECT_FALSE(a["counts"].empty()) << id;
+        EXPECT_EQ(a["counts"], b["counts"]) << id;
+    }
+
+    // Gated against a baseline of the other class: counts and images compared, timings not.
+    ASSERT_EQ(runGlint("baseline update --from " + (dir / "t1").string() + " --root " +
+                       (dir / "baselines").string())
+                  .exitCode,
+              0);
+    const Result gate = runGlint("gate --baseline " + (dir / "baselines").string() + " --results " +
+                                 (dir / "t4").string() + " --json " + (dir / "gate.json").string());
+    EXPECT_EQ(gate.exitCode, 0) << gate.out << gate.err;
+    EXPECT_NE(gate.out.find("timings not compared"), std::string::npos) << gate.out;
+    const json verdicts = readJson(dir / "gate.json");
+    EXPECT_EQ(verdicts["timings"]["compared"], false);
+    int counts = 0;
+    for (const json& c : verdicts["comparisons"]) {
+        EXPECT_NE(c["kind"], "time") << c.dump();
+        counts += c["kind"] == "count";
+    }
+    EXPECT_GT(counts, 0);
+}
+
 double meanOfRed(const fs::path& exr) {
     const glint::image::Image image = glint::image::readImage(exr);
     double sum = 0.0;

@@ -29,4 +29,4 @@ add_custom_command(
 add_library(glint_report STATIC report.cpp results.cpp history.cpp pareto.cpp "${embedded}")
 target_include_directories(glint_report PUBLIC "${PROJECT_SOURCE_DIR}/bench/harness")
 target_link_libraries(glint_report PUBLIC glint_image nlohmann_json::nlohmann_json
-                      PRIVATE SQLite::SQLite3 glint_warnings)
+                      PRIVATE glint_harness SQLite::SQLite3 glint_warnings)

@@ -30,6 +30,9 @@ constexpr double kTimeRatio = 1.10;
 constexpr double kFlipAbsolute = 0.005;
 constexpr double kFlipRelative = 0.05;
 constexpr double kRelMseRelative = 0.10;
+// Head's image against base's: a mean HDR-FLIP above this is a changed image (the gate's
+// default), news even when the image moved toward the reference.
+constexpr double kChangeFlip = 1e-3;
 // Fewer repetitions than this on either side give no time verdict: two samples per side
 // separate by chance too often on a shared machine.
 constexpr int kMinRepetitions = 3;
@@ -162,8 +165,9 @@ void addImageComparisons(json& entry, const ConfigResult& head, const ConfigResu
                              {"identical", baseImage.pixels == loadHead().pixels}};
 }
 
-// Head against base: ratios of medians, metric deltas and a verdict with its reasons.
-json compare(const json& head, const json& base, bool exact) {
+// Head against base: ratios of medians, metric deltas and a verdict with its reasons. Timings
+// of runs on different device classes (another CPU) are not compared.
+json compare(const json& head, const json& base, bool exact, bool timingsComparable) {
     json c;
     json reasons = json::array();
     bool worse = false;
@@ -175,7 +179,9 @@ json compare(const json& head, const json& base, bool exact) {
         const bool separated = h["min"].get<double>() > b["max"].get<double>() ||
                                h["max"].get<double>() < b["min"].get<double>();
         std::string change = "unchanged";
-        if (h["n"].get<int>() < kMinRepetitions || b["n"].get<int>() < kMinRepetitions)
+        if (!timingsComparable)
+            change = "not compared";
+        else if (h["n"].get<int>() < kMinRepetitions || b["n"].get<int>() < kMinRepetitions)
             change = "too few repetitions";
         else if (std::isfinite(ratio) && separated && ratio >= kTimeRatio)
             change = "slower";
@@ -238,6 +244,23 @@ json compare(const json& head, const json& base, bool exact) {
     c["verdict"] = worse ? "regression" : better ? "improvement" : "unchanged";
     c["reasons"] = reasons;
     return c;
+}
+
+// An image that differs from the base's beyond kChangeFlip makes an otherwise quiet
+// configuration "changed", listed with its head-vs-base heat maps.
+void markChangedImage(json& entry) {
+    if (!entry.contains("head_vs_base") || !entry["head_vs_base"].contains("flip"))
+        return;
+    const json& diff = entry["head_vs_base"];
+    const double flip = diff["flip"].is_number() ? diff["flip"].get<double>() : 0.0;
+    json& comparison = entry["comparison"];
+    if (diff.value("identical", false) || flip <= kChangeFlip ||
+        comparison["verdict"] == "regression")
+        return;
+    char text[120];
+    std::snprintf(text, sizeof text, "image changed: HDR-FLIP head vs base %.5f", flip);
+    comparison["verdict"] = "changed";
+    comparison["reasons"].push_back(text);
 }
 
 json runSummary(const ResultsFolder& folder) {
@@ -311,11 +334,21 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
     data["base"] = base ? runSummary(*base) : json(nullptr);
     data["base_kind"] = base ? json(options.baseKind) : json(nullptr);
     data["gate"] = head.gate ? *head.gate : json(nullptr);
-    data["thresholds"] = {{"time_ratio", kTimeRatio},
-                          {"min_repetitions", kMinRepetitions},
-                          {"flip_absolute", kFlipAbsolute},
-                          {"flip_relative", kFlipRelative},
-                          {"relmse_relative", kRelMseRelative}};
+    // Timings compare only within a device class; counts and images across a driver's classes.
+    const auto deviceClass = [](const ResultsFolder& folder) {
+        return folder.run.value("provenance", json::object()).value("device_class", std::string());
+    };
+    const bool timingsComparable = !base || deviceClass(*base) == deviceClass(head);
+    data["timings"] = {{"compared", timingsComparable},
+                       {"note", timingsComparable
+                                    ? json(nullptr)
+                                    : json("timings not compared: the base ran on " +
+                                           deviceClass(*base) + ", this run on " +
+                                           deviceClass(head) + " (another CPU or thread count)")}};
+    data["thresholds"] = {
+        {"time_ratio", kTimeRatio},           {"min_repetitions", kMinRepetitions},
+        {"flip_absolute", kFlipAbsolute},     {"flip_relative", kFlipRelative},
+        {"relmse_relative", kRelMseRelative}, {"change_flip", kChangeFlip}};
 
     std::vector<std::string> ids;
     for (const auto& [id, config] : head.configs)
@@ -356,9 +389,10 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
                 {"verdict", h && failed(*h) ? "failed" : "base failed"},
                 {"reasons",
                  json::array({broken["error"].is_string() ? broken["error"] : json("failed")})}};
-        } else if (h && b)
-            entry["comparison"] = compare(entry["head"], entry["base"], exact);
-        else
+        } else if (h && b) {
+            entry["comparison"] = compare(entry["head"], entry["base"], exact, timingsComparable);
+            markChangedImage(entry);
+        } else
             entry["comparison"] = {{"verdict", h ? (base ? "new" : "head only") : "removed"},
                                    {"reasons", json::array()}};
         configs.push_back(entry);

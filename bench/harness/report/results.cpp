@@ -1,6 +1,7 @@
 #include "report/results.hpp"
 
 #include "core/error.hpp"
+#include "harness/baseline.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -166,8 +167,12 @@ ResultsFolder fromBaselineFile(const fs::path& file) {
               {"passes", passes}}},
             {"metrics", entry.contains("metrics") ? entry["metrics"] : json(nullptr)},
             {"image_hash", entry.value("image_hash", json(nullptr))}};
-        // The folder does not exist: nothing is copied from it.
-        folder.configs.emplace(id, ConfigResult{file.parent_path() / ".no-images" / id, result});
+        // The approved image, when the baseline has one (<spec>/<id>/image.exr beside the file);
+        // a folder that does not exist otherwise, so nothing is copied from it.
+        fs::path dir = file.parent_path() / ".no-images" / id;
+        if (entry.contains("image") && entry["image"].is_string())
+            dir = (file.parent_path() / entry["image"].get<std::string>()).parent_path();
+        folder.configs.emplace(id, ConfigResult{dir, result});
     }
     return folder;
 }
@@ -181,15 +186,19 @@ ResultsFolder loadBaseline(const fs::path& path, const ResultsFolder& head) {
         return fromBaselineFile(path);
     if (!fs::is_directory(path))
         bad(path, "neither a results folder, a baseline file nor a baselines folder");
-    const json provenance = head.run.value("provenance", json::object());
-    const std::string deviceClass = provenance.value("device_class", std::string());
+    const harness::Provenance provenance =
+        harness::provenanceFromJson(head.run.value("provenance", json::object()));
     const std::string spec = head.run.contains("spec") && head.run["spec"].is_object()
                                  ? head.run["spec"].value("name", std::string())
                                  : std::string();
-    const fs::path file = path / deviceClass / (spec + ".json");
-    if (deviceClass.empty() || spec.empty() || !fs::is_regular_file(file))
-        bad(path, "no baseline for device class '" + deviceClass + "' and spec '" + spec +
-                      "' (expected " + file.string() + ")");
+    const fs::path file =
+        spec.empty() ? fs::path() : harness::findBaselineFile(path, provenance, spec);
+    if (file.empty())
+        bad(path, "no baseline for device class '" + provenance.deviceClass +
+                      "' (or its driver "
+                      "class) and spec '" +
+                      spec + "' (expected " +
+                      (path / provenance.deviceClass / (spec + ".json")).string() + ")");
     return fromBaselineFile(file);
 }
 

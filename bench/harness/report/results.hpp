@@ -28,7 +28,8 @@ ResultsFolder loadResults(const std::filesystem::path& dir);
 
 // The base of --baseline: a results folder, a glint-baseline-1 file (`glint baseline update`),
 // or a baselines root, where <root>/<device class>/<spec name>.json is chosen by head's
-// provenance and spec. A baseline carries numbers only: its configurations have no images.
+// provenance and spec, or else one of another class of the same driver. A baseline carries its
+// numbers and, where stored, each configuration's approved image.exr (no previews).
 ResultsFolder loadBaseline(const std::filesystem::path& path, const ResultsFolder& head);
 
 // Median, min and max of samples (throws nothing; empty gives nulls).

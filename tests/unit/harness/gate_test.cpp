@@ -1,8 +1,11 @@
 #include "core/error.hpp"
 #include "harness/gate.hpp"
 #include "harness/gate_report.hpp"
+#include "harness/statistics.hpp"
 #include "harness_test_support.hpp"
+#include "image/image_io.hpp"
 
+#include <cmath>
 #include <random>
 
 namespace glint::harness {
@@ -102,6 +105,64 @@ TEST(GateTiming, SixPairsCannotCallARegressionAtOnePercent) {
     EXPECT_EQ(compareTiming(moreBase, moreHead, 5.0, options).verdict, Verdict::Regression);
 }
 
+TEST(GateTiming, SmallestPValueOfTheRankTests) {
+    EXPECT_DOUBLE_EQ(smallestPValue(6, 6, true), 2.0 / 64.0);
+    EXPECT_DOUBLE_EQ(smallestPValue(6, 6, false), 2.0 / 924.0); // C(12, 6) = 924
+    EXPECT_DOUBLE_EQ(smallestPValue(3, 3, false), 2.0 / 20.0);
+    const std::vector<double> six = {10.0, 10.1, 9.9, 10.2, 9.8, 10.0};
+    EXPECT_TRUE(std::isinf(detectableSlowdown(six, six, true, {1.0, 0.99, 1.01}, 0.99, 0.01)));
+    EXPECT_TRUE(std::isfinite(detectableSlowdown(six, six, false, {1.0, 0.99, 1.01}, 0.99, 0.01)));
+}
+
+// The detectable slowdown a run reports is what it could detect: at the median reported value
+// the gate's own test (threshold 0, so significance decides) calls about 95% of such slowdowns,
+// and clearly fewer at half of it.
+TEST(GateTiming, ReportedDetectableSlowdownHasThePromisedPower) {
+    for (const bool paired : {false, true}) {
+        const int n = 10;
+        const double cv = 0.03;
+        GateOptions options;
+        options.paired = paired;
+        std::mt19937_64 random(7);
+        std::vector<double> reported;
+        for (int t = 0; t < 200; ++t) {
+            const auto base = samples(random, 10.0, cv, n);
+            const auto head = samples(random, 10.0, cv, n);
+            reported.push_back(compareTiming(base, head, 0.0, options).detectable);
+        }
+        const double detectable = median(reported);
+        EXPECT_GT(detectable, 0.01);
+        EXPECT_LT(detectable, 0.2);
+        const auto power = [&](double effect) {
+            int caught = 0;
+            for (int t = 0; t < 400; ++t) {
+                const auto base = samples(random, 10.0, cv, n);
+                const auto head = samples(random, 10.0 * (1.0 + effect), cv, n);
+                caught += compareTiming(base, head, 0.0, options).verdict == Verdict::Regression;
+            }
+            return caught / 400.0;
+        };
+        const double atDetectable = power(detectable);
+        EXPECT_GE(atDetectable, 0.85) << (paired ? "paired" : "unpaired") << " " << detectable;
+        EXPECT_LT(power(0.5 * detectable), atDetectable - 0.2);
+    }
+}
+
+TEST(GateTiming, NoChangeWithoutThePowerToSeeTheThresholdIsUnknown) {
+    // 8% noise, six repetitions a side: nothing significant, and a 5% slowdown would not have
+    // been seen either.
+    std::mt19937_64 random(3);
+    GateOptions options;
+    int unknown = 0;
+    for (int t = 0; t < 100; ++t) {
+        const Comparison c = compareTiming(samples(random, 10.0, 0.08, 6),
+                                           samples(random, 10.0, 0.08, 6), 5.0, options);
+        EXPECT_NE(c.verdict, Verdict::Regression);
+        unknown += c.verdict == Verdict::Unknown && c.detectable > 0.05;
+    }
+    EXPECT_GE(unknown, 95);
+}
+
 TEST(GateTiming, PerPassThresholdApplies) {
     const std::vector<double> base = {10.0, 10.01, 9.99, 10.02, 9.98, 10.0};
     std::vector<double> head;
@@ -199,17 +260,129 @@ TEST(Gate, NanExactImagesAndMissingConfigurations) {
     EXPECT_FALSE(quality);
 }
 
-TEST(Gate, RefusesToCompareDifferentDeviceClasses) {
+TEST(Gate, RefusesToCompareDifferentDrivers) {
     SampleSet base = sampleSet("base"), head = sampleSet("head");
-    head.provenance.deviceClass = "nvidia-geforce-rtx-4090-nvidia-550.54";
+    head.provenance.deviceClass = head.provenance.driverClass =
+        "nvidia-geforce-rtx-4090-nvidia-550.54";
     EXPECT_THROW(runGate(base, head, GateOptions{}), InputError);
 }
 
+TEST(Gate, AnotherCpuComparesCountsImagesAndQualityButNotTimings) {
+    SampleSet base = sampleSet("base"), head = sampleSet("head");
+    head.provenance.deviceClass = "llvmpipe-mesa-22.3-intel-xeon-2cpu";
+    base.configs["a"] = config("a");
+    head.configs["a"] = config("a", 1.5); // 50% slower: another CPU, not a regression
+    base.configs["b"] = config("b");
+    head.configs["b"] = config("b", 1.5);
+    head.configs["b"].counts["pathtrace/rays"] = {1100.0, 1100.0, 1100.0};
+    (*head.configs["b"].metrics)["flip"] = 0.2;
+    const GateReport report = runGate(base, head, GateOptions{});
+    EXPECT_FALSE(report.timingsCompared);
+    EXPECT_NE(report.timingsNote.find("glint baseline update --from head"), std::string::npos);
+    for (const Comparison& c : report.comparisons)
+        EXPECT_NE(c.kind, "time") << c.config << " " << c.metric;
+    EXPECT_EQ(find(report, "count", "pathtrace/rays")->verdict, Verdict::Pass); // config a
+    int regressions = 0;
+    for (const Comparison& c : report.comparisons)
+        if (c.verdict == Verdict::Regression) {
+            EXPECT_EQ(c.config, "b");
+            ++regressions;
+        }
+    EXPECT_EQ(regressions, 2); // b's count and FLIP
+    EXPECT_EQ(gateJson(report)["timings"]["compared"], false);
+    EXPECT_NE(gateTable(report).find("timings not compared"), std::string::npos);
+    EXPECT_NE(gateMarkdown(report).find("timings not compared"), std::string::npos);
+}
+
+// A 32x32 image with a gradient; `scale` brightens the left half. With `spp`, per-pixel variance
+// and sample counts of a Monte Carlo estimate whose noise is `noise` times the value.
+std::filesystem::path writeTestImage(const std::filesystem::path& file, float scale, int spp = 0,
+                                     float noise = 0.0f, std::uint64_t seed = 1) {
+    std::vector<std::string> channels = {"R", "G", "B"};
+    if (spp > 0)
+        channels.insert(channels.end(), {"var.R", "var.G", "var.B", "spp"});
+    image::Image img(32, 32, channels);
+    std::mt19937_64 random(seed);
+    std::normal_distribution<float> gauss(0.0f, 1.0f);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            const float value = (0.2f + 0.02f * float(x + y)) * (x < 16 ? scale : 1.0f);
+            for (int c = 0; c < 3; ++c) {
+                const float sd = noise * value; // of one sample
+                img.at(x, y, c) = value + sd * gauss(random) / std::sqrt(float(std::max(spp, 1)));
+                if (spp > 0)
+                    img.at(x, y, 3 + c) = sd * sd;
+            }
+            if (spp > 0)
+                img.at(x, y, 6) = float(spp);
+        }
+    std::filesystem::create_directories(file.parent_path());
+    image::writeExr(img, file);
+    return file;
+}
+
+const Comparison* findChange(const GateReport& report) {
+    return find(report, "image", "change");
+}
+
+TEST(GateImageChange, IdenticalPassesAnyChangeOfADeterministicImageIsChanged) {
+    const auto dir = testing::scratchDirectory();
+    SampleSet base = sampleSet("base"), head = sampleSet("head");
+    base.configs["a"] = config("a");
+    head.configs["a"] = config("a");
+    base.configs["a"].image = writeTestImage(dir / "base.exr", 1.0f);
+    head.configs["a"].image = writeTestImage(dir / "same.exr", 1.0f);
+    EXPECT_EQ(findChange(runGate(base, head, GateOptions{}))->verdict, Verdict::Pass);
+
+    // A darker left half: closer to a reference or not, the image changed.
+    head.configs["a"].imageHash = "bbbb";
+    head.configs["a"].image = writeTestImage(dir / "darker.exr", 0.9f);
+    const GateReport changed = runGate(base, head, GateOptions{});
+    ASSERT_NE(findChange(changed), nullptr);
+    EXPECT_EQ(findChange(changed)->verdict, Verdict::Changed) << findChange(changed)->note;
+    EXPECT_GT(findChange(changed)->head, 1e-3);
+    EXPECT_EQ(changed.overall(), Verdict::Changed);
+    EXPECT_EQ(gateJson(changed)["counts"]["changed"], 1);
+
+    // No base image: the hash alone says it changed.
+    base.configs["a"].image.clear();
+    EXPECT_EQ(findChange(runGate(base, head, GateOptions{}))->verdict, Verdict::Changed);
+    // Exact configurations gate the hash as a regression instead.
+    base.configs["a"].exact = head.configs["a"].exact = true;
+    EXPECT_EQ(findChange(runGate(base, head, GateOptions{})), nullptr);
+}
+
+TEST(GateImageChange, MonteCarloImagesChangeOnlyWhenTheirMeanMoves) {
+    const auto dir = testing::scratchDirectory();
+    SampleSet base = sampleSet("base"), head = sampleSet("head");
+    base.configs["a"] = config("a");
+    head.configs["a"] = config("a");
+    head.configs["a"].imageHash = "bbbb";
+    base.configs["a"].image = writeTestImage(dir / "base.exr", 1.0f, 64, 0.5f, 1);
+    // Another seed: other noise, the same expectation.
+    head.configs["a"].image = writeTestImage(dir / "reseeded.exr", 1.0f, 64, 0.5f, 2);
+    const GateReport reseeded = runGate(base, head, GateOptions{});
+    EXPECT_GT(findChange(reseeded)->head, 1e-3) << "the noise alone moves FLIP";
+    EXPECT_EQ(findChange(reseeded)->verdict, Verdict::Pass) << findChange(reseeded)->note;
+    head.configs["a"].image = writeTestImage(dir / "brighter.exr", 1.2f, 64, 0.5f, 2);
+    EXPECT_EQ(findChange(runGate(base, head, GateOptions{}))->verdict, Verdict::Changed);
+}
+
 TEST(DeviceClass, ComesFromDeviceAndDriver) {
-    EXPECT_EQ(deviceClassOf("llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa 22.3.6 (LLVM 15.0.6)"),
+    EXPECT_EQ(driverClassOf("llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa 22.3.6 (LLVM 15.0.6)"),
               "llvmpipe-mesa-22.3");
-    EXPECT_NE(deviceClassOf("llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa 23.1.0"),
-              deviceClassOf("llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa 22.3.6"));
+    EXPECT_NE(driverClassOf("llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa 23.1.0"),
+              driverClassOf("llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa 22.3.6"));
+}
+
+TEST(DeviceClass, OfACpuDeviceNamesTheCpuAndItsThreads) {
+    const std::string driver = "llvmpipe-mesa-22.3";
+    EXPECT_EQ(cpuDeviceClassOf(driver, "AMD EPYC", 2), "llvmpipe-mesa-22.3-amd-epyc-2cpu");
+    EXPECT_EQ(cpuDeviceClassOf(driver, "Intel(R) Xeon(R) CPU @ 2.20GHz", 2),
+              "llvmpipe-mesa-22.3-intel-xeon-2.20ghz-2cpu");
+    EXPECT_NE(cpuDeviceClassOf(driver, "AMD EPYC", 1), cpuDeviceClassOf(driver, "AMD EPYC", 2));
+    EXPECT_NE(cpuDeviceClassOf(driver, "AMD EPYC 7B13", 2),
+              cpuDeviceClassOf(driver, "AMD EPYC 9B14", 2));
 }
 
 } // namespace

@@ -45,8 +45,10 @@ inline Provenance testProvenance(const std::string& commit = "abc123") {
     p.version = "0.1.0";
     p.device = "llvmpipe (LLVM 15.0.6, 256 bits)";
     p.driver = "llvmpipe Mesa 22.3.6 (LLVM 15.0.6)";
-    p.deviceClass = "llvmpipe-mesa-22.3";
+    p.deviceClass = "llvmpipe-mesa-22.3-test-2cpu";
+    p.driverClass = "llvmpipe-mesa-22.3";
     p.cpu = "Test CPU";
+    p.cpuThreads = 2;
     p.date = "2026-01-01T00:00:00Z";
     return p;
 }

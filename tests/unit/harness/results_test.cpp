@@ -64,7 +64,7 @@ TEST(Baseline, UpdateWritesPerDeviceClassAndLoadsBack) {
     const fs::path dir = scratchDirectory();
     writeResults(dir / "r", testProvenance(), {{"a", {3, 1, 2}}});
     const fs::path file = updateBaseline(loadResults(dir / "r"), dir / "baselines");
-    EXPECT_EQ(file, dir / "baselines" / "llvmpipe-mesa-22.3" / "test.json");
+    EXPECT_EQ(file, dir / "baselines" / "llvmpipe-mesa-22.3-test-2cpu" / "test.json");
     const nlohmann::json json = readJsonFile(file);
     EXPECT_DOUBLE_EQ(json["configs"]["a"]["frame_ms"]["median"].get<double>(), 2.0);
     EXPECT_EQ(json["configs"]["a"]["image_hash"], "00000000000000aa");
@@ -74,10 +74,33 @@ TEST(Baseline, UpdateWritesPerDeviceClassAndLoadsBack) {
     ASSERT_TRUE(base.configs.contains("a"));
     EXPECT_EQ(base.configs.at("a").frameMs, (std::vector<double>{3, 1, 2}));
     Provenance gpu = testProvenance();
-    gpu.deviceClass = "some-gpu-driver-1.0";
+    gpu.deviceClass = gpu.driverClass = "some-gpu-driver-1.0";
     writeResults(dir / "gpu", gpu, {{"a", {1, 2, 3}}});
     EXPECT_THROW(loadBase(dir / "baselines", samplesFromResults(loadResults(dir / "gpu"))),
                  InputError);
+}
+
+TEST(Baseline, AnotherCpuFallsBackToABaselineOfTheSameDriver) {
+    const fs::path dir = scratchDirectory();
+    writeResults(dir / "r", testProvenance(), {{"a", {3, 1, 2}}});
+    const fs::path own = updateBaseline(loadResults(dir / "r"), dir / "baselines");
+    Provenance xeon = testProvenance();
+    xeon.deviceClass = "llvmpipe-mesa-22.3-intel-xeon-2cpu";
+    writeResults(dir / "xeon", xeon, {{"a", {1, 2, 3}}});
+    // No baseline of the Xeon's class: the one of the same driver is found, timings aside.
+    EXPECT_EQ(findBaselineFile(dir / "baselines", xeon, "test"), own);
+    // Its own class wins once it has one.
+    const fs::path xeonFile = updateBaseline(loadResults(dir / "xeon"), dir / "baselines");
+    EXPECT_EQ(findBaselineFile(dir / "baselines", xeon, "test"), xeonFile);
+    EXPECT_EQ(findBaselineFile(dir / "baselines", testProvenance(), "test"), own);
+    // Older baselines name only the driver in their device class.
+    Provenance old = testProvenance();
+    old.deviceClass = "llvmpipe-mesa-22.3";
+    old.driverClass.clear();
+    EXPECT_EQ(driverClassOf(old), "llvmpipe-mesa-22.3");
+    Provenance other = testProvenance();
+    other.deviceClass = other.driverClass = "llvmpipe-mesa-23.1";
+    EXPECT_TRUE(findBaselineFile(dir / "baselines", other, "test").empty());
 }
 
 TEST(BenchmarkJson, OneEntryPerConfigurationPassAndRepetition) {

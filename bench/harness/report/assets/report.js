@@ -116,8 +116,11 @@
     card.appendChild(el('p', {}, 'Head ', el('code', { text: shortCommit(head.commit) + (head.dirty ? ' (dirty)' : '') }),
       R.base ? [' against ' + (R.base_kind === 'baseline' ? 'baseline ' : 'base '), el('code', { text: shortCommit((R.base.provenance || {}).commit) })] : ' (no base given: nothing to compare against)',
       el('span', { class: 'muted', text: '  ·  report written ' + R.generated })));
-    card.appendChild(el('div', { class: 'badges' }, ['regression', 'failed', 'base failed', 'improvement', 'unchanged', 'new', 'removed', 'head only']
+    card.appendChild(el('div', { class: 'badges' }, ['regression', 'failed', 'base failed', 'changed', 'improvement', 'unchanged', 'new', 'removed', 'head only']
       .filter(v => counts[v]).map(v => el('span', {}, verdictBadge(counts[v] + ' ' + (v === 'head only' ? 'head only' : v + (counts[v] > 1 && v !== 'unchanged' && v !== 'new' && v !== 'removed' ? 's' : '')), true, v)))));
+    // What was compared: timings only within one device class (the CPU, on a CPU device).
+    const timingNote = (R.gate && R.gate.timings && R.gate.timings.note) || (R.timings && R.timings.note);
+    if (timingNote) card.appendChild(el('p', { class: 'note timings-not-compared', text: timingNote + '.' }));
     if (R.gate) {
       card.appendChild(el('p', {}, 'Gate: ', verdictBadge(String(R.gate.verdict || 'unknown'), true),
         gateRegressed.size ? ' regressions in ' + [...gateRegressed].join(', ') : ''));
