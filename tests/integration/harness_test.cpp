@@ -302,6 +302,46 @@ TEST(HarnessPortability, CountsAndImagesDoNotDependOnTheThreads) {
     EXPECT_GT(counts, 0);
 }
 
+// An image that changed is news even when it moved toward the reference: an A/B run whose head
+// renders with the AO radius default at 0.8 instead of 1.0 is "changed" (and fails the job with
+// --fail-on-change); the same binary against itself is not.
+TEST(HarnessGate, AChangedDefaultIsAChangedImageAndAnAARunIsNot) {
+    const fs::path dir = scratchDirectory();
+    const fs::path spec = dir / "ao.json";
+    writeJson(spec, {{"name", "ao"},
+                     {"references", GLINT_SOURCE_DIR "/baselines/references"},
+                     {"scenes", {"picapica"}},
+                     {"resolutions", {"64x36"}},
+                     {"mode", "hybrid"},
+                     {"frames", 2},
+                     {"warmup", 0},
+                     {"repetitions", 2}});
+    const std::string ab = std::string("gate --base-bin ") +
+                           glint::test_support::glintExecutable() + " --head-bin " +
+                           glint::test_support::glintExecutable() + " --spec " + spec.string() +
+                           " --max-repetitions 2 --fail-on-change";
+    const Result same =
+        runGlint(ab + " --out " + (dir / "aa").string() + " --json " + (dir / "aa.json").string());
+    EXPECT_EQ(same.exitCode, 0) << same.out << same.err;
+    const Result changed = runGlint(ab + " --out " + (dir / "radius").string() + " --json " +
+                                    (dir / "radius.json").string() +
+                                    " --head-env GLINT_INJECT_DEFAULTS=ao.radius=0.8");
+    EXPECT_EQ(changed.exitCode, 1) << changed.out << changed.err;
+    EXPECT_NE(changed.err.find("changed image"), std::string::npos) << changed.err;
+    const auto changeOf = [](const json& gate) {
+        for (const json& c : gate["comparisons"])
+            if (c["kind"] == "image" && c["metric"] == "change")
+                return c;
+        return json();
+    };
+    const json aa = changeOf(readJson(dir / "aa.json"));
+    const json radius = changeOf(readJson(dir / "radius.json"));
+    EXPECT_EQ(aa["verdict"], "pass") << aa.dump();
+    EXPECT_EQ(radius["verdict"], "changed") << radius.dump();
+    EXPECT_GT(radius["head"].get<double>(), 1e-3);
+    EXPECT_EQ(readJson(dir / "radius.json")["counts"]["changed"], 1);
+}
+
 double meanOfRed(const fs::path& exr) {
     const glint::image::Image image = glint::image::readImage(exr);
     double sum = 0.0;
