@@ -12,15 +12,26 @@ namespace glint {
 
 std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) {
-            const auto colon = line.find(':');
-            const auto start = line.find_first_not_of(' ', colon + 1);
-            if (colon != std::string::npos && start != std::string::npos)
-                return line.substr(start);
-        }
-    return "unknown";
+    std::string line, name = "unknown", family, model;
+    const auto value = [&line]() {
+        const auto colon = line.find(':');
+        const auto start =
+            colon == std::string::npos ? colon : line.find_first_not_of(' ', colon + 1);
+        return start == std::string::npos ? std::string() : line.substr(start);
+    };
+    // The first processor's entry; a blank line ends it.
+    while (std::getline(in, line) && !line.empty()) {
+        if (line.rfind("model name", 0) == 0 && !value().empty())
+            name = value();
+        else if (line.rfind("cpu family", 0) == 0)
+            family = value();
+        else if (line.rfind("model", 0) == 0 && line.find_first_not_of(" \t", 5) == line.find(':'))
+            model = value();
+    }
+    // Virtual machines often show a bare "AMD EPYC": family and model tell the generations apart.
+    if (!family.empty() && !model.empty())
+        name += " (family " + family + ", model " + model + ")";
+    return name;
 }
 
 int cpuDeviceThreads() {

@@ -6,7 +6,8 @@
 
 namespace glint {
 
-// The "model name" of /proc/cpuinfo; "unknown" where it has none.
+// The "model name" of /proc/cpuinfo with its family and model numbers ("AMD EPYC (family 26,
+// model 2)"); "unknown" where it has no model name.
 std::string cpuModel();
 
 // The threads a CPU device renders with: LP_NUM_THREADS when it is set to a number (lavapipe's

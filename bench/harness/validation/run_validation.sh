@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Measures how well `glint gate` tells real changes from noise on this machine.
 #   Timing: A/B gate runs of one binary against itself (A/A: no change) and with a slowdown of
-#     5%, 10% and 20% of the pathtrace pass injected into the head (GLINT_INJECT_WORK, a fixed
-#     number of workgroups calibrated once for all trials), on
-#     cornell at 64x36. Power = share of trials with a regression verdict for that pass;
-#     false alarms = share of A/A trials with any regression verdict.
+#     5%, 10% and 20% of one pass injected into the head (GLINT_INJECT_WORK, a fixed number of
+#     workgroups calibrated once for all trials), by default the pathtrace pass of cornell at
+#     64x36; SCENE, MODE, RESOLUTION, PASS and FRAMES pick a configuration of ci.json instead
+#     (SCENE=picapica MODE=hybrid RESOLUTION=320x180 PASS=lighting), CALIBRATION="12 36" the
+#     two workgroup counts the calibration measures. Power = share of trials with a regression
+#     verdict for that pass; false alarms = share of A/A trials with any regression verdict.
 #   Quality: a base sweep and a head sweep of cornell at 320x180 (scored against the committed
 #     reference) with different seeds, the head either unchanged or 3% too bright
 #     (GLINT_INJECT_BIAS=1.03), gated with --baseline/--results on the quality metrics.
@@ -22,9 +24,13 @@ glint=$(realpath "$glint")
 mkdir -p "$out"
 out=$(realpath "$out")
 
-cat >"$out/timing.json" <<'EOF'
-{"name": "gate-validation-timing", "scenes": ["cornell"], "resolutions": ["64x36"],
- "mode": "pathtrace", "frames": 8, "warmup": 2, "repetitions": 6}
+pass=${PASS:-pathtrace}
+read -r low high <<<"${CALIBRATION:-12 36}"
+echo "$pass" >"$out/pass.txt"
+cat >"$out/timing.json" <<EOF
+{"name": "gate-validation-timing", "scenes": ["${SCENE:-cornell}"],
+ "resolutions": ["${RESOLUTION:-64x36}"], "mode": "${MODE:-pathtrace}",
+ "frames": ${FRAMES:-8}, "warmup": 2, "repetitions": 6}
 EOF
 
 # One calibration for every trial, so each head process adds the same work. The spin's cost in
@@ -33,24 +39,24 @@ EOF
 # a drifting load cancels) with 12 and with 36 workgroups give the pathtrace pass's head/base
 # ratio at each, hence the line, and each level gets the workgroups where the line crosses it.
 # The table's median head/base ratio shows what the trials then measured.
-calibration_ratio() { # workgroups -> the pathtrace pass's head/base ratio
+calibration_ratio() { # workgroups -> the pass's head/base ratio
   local dir="$out/calibration-$1"
   rm -rf "$dir"
   "$glint" gate --base-bin "$glint" --head-bin "$glint" --spec "$out/timing.json" --out "$dir" \
-    --head-env "GLINT_INJECT_WORK=pathtrace:$1wg" --repetitions 10 --max-repetitions 10 \
+    --head-env "GLINT_INJECT_WORK=$pass:$1wg" --repetitions 10 --max-repetitions 10 \
     --json "$dir.json" >"$dir.log" 2>&1
   /usr/bin/python3 -c "import json; r=json.load(open('$dir.json')); \
-print([c['ratio'] for c in r['comparisons'] if c['kind']=='time' and c['metric']=='pathtrace'][0])"
+print([c['ratio'] for c in r['comparisons'] if c['kind']=='time' and c['metric']=='$pass'][0])"
 }
-ratio_12=$(calibration_ratio 12)
-ratio_36=$(calibration_ratio 36)
+ratio_low=$(calibration_ratio "$low")
+ratio_high=$(calibration_ratio "$high")
 groups_for() { # level -> workgroups
-  /usr/bin/python3 -c "per=($ratio_36 - $ratio_12) / 24; fixed=($ratio_12 - 1) - 12 * per; \
-print(max(1, round(($1 / 100 - fixed) / per)))"
+  /usr/bin/python3 -c "per=($ratio_high - $ratio_low) / ($high - $low); \
+fixed=($ratio_low - 1) - $low * per; print(max(1, round(($1 / 100 - fixed) / per)))"
 }
 declare -A groups
 for level in 5 10 20; do groups[$level]=$(groups_for $level); done
-echo "pathtrace pass head/base: $ratio_12 with 12 workgroups, $ratio_36 with 36 (A/B, 10" \
+echo "$pass pass head/base: $ratio_low with $low workgroups, $ratio_high with $high (A/B, 10" \
   "repetitions a side); workgroups for 5/10/20%: ${groups[5]}/${groups[10]}/${groups[20]}" |
   tee "$out/pass_ms.txt"
 
@@ -58,7 +64,7 @@ timing_trial() { # level trial
   local level=$1 trial=$2 dir="$out/time-$1-$2"
   local env=()
   if [[ $level != 0 ]]; then
-    env=(--head-env "GLINT_INJECT_WORK=pathtrace:${groups[$level]}wg")
+    env=(--head-env "GLINT_INJECT_WORK=$pass:${groups[$level]}wg")
   fi
   rm -rf "$dir"
   "$glint" gate --base-bin "$glint" --head-bin "$glint" --spec "$out/timing.json" --out "$dir" \

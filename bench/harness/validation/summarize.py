@@ -14,11 +14,21 @@ def verdicts(path, kinds, metric=None):
             if c["kind"] in kinds and (metric is None or c["metric"] == metric)]
 
 
-def pathtrace_ratio(path):
+def pass_name(out):
+    """The pass the timing trials slowed (pass.txt; older runs: pathtrace)."""
+    path = os.path.join(out, "pass.txt")
+    return open(path).read().strip() if os.path.exists(path) else "pathtrace"
+
+
+PASS = pass_name(out)
+
+
+def pass_value(path, key):
     report = json.load(open(path))
-    ratios = [c["ratio"] for c in report["comparisons"]
-              if c["kind"] == "time" and c["metric"] == "pathtrace"]
-    return ratios[0] if ratios else float("nan")
+    values = [c.get(key) for c in report["comparisons"]
+              if c["kind"] == "time" and c["metric"] == PASS]
+    value = values[0] if values else None
+    return value if isinstance(value, (int, float)) else float("inf")
 
 
 def loads(out):
@@ -52,23 +62,28 @@ for level in ["0", "5", "10", "20"]:
     if not files:
         continue
     caught = unknown = any_regression = 0
-    reps, ratios = [], []
+    reps, ratios, detectable = [], [], []
     for f in files:
-        v = verdicts(f, {"time"}, "pathtrace")
+        v = verdicts(f, {"time"}, PASS)
         caught += "regression" in v
         unknown += "unknown" in v
         any_regression += "regression" in verdicts(f, {"time", "count", "quality", "image",
                                                          "values"})
         reps.append(repetitions(f))
-        ratios.append(pathtrace_ratio(f))
+        ratios.append(pass_value(f, "ratio"))
+        detectable.append(pass_value(f, "detectable_slowdown"))
     n = len(files)
     load = trial_loads.get(level, [])
     load_range = f"{min(load):.1f}-{max(load):.1f}" if load else "-"
-    label = "A/A (no change)" if level == "0" else f"pathtrace +{level}%"
+    label = "A/A (no change)" if level == "0" else f"{PASS} +{level}%"
     rate = any_regression if level == "0" else caught
     what = "false alarms" if level == "0" else "power"
+    finite = [100.0 * d for d in detectable if d != float("inf")]
+    reported = (f"{median(finite):.1f}% ({min(finite):.1f}-{max(finite):.1f})"
+                if finite else "none")
     rows.append(f"| {label} | {n} | {rate}/{n} = {100.0 * rate / n:.0f}% {what} | "
-                f"{unknown} | {sum(reps) / n:.1f} | {median(ratios):.3f} | {load_range} |")
+                f"{unknown} | {sum(reps) / n:.1f} | {median(ratios):.3f} | {reported} | "
+                f"{load_range} |")
 
 for bias in ["1.00", "1.03"]:
     files = sorted(glob.glob(os.path.join(out, f"quality-{bias}-*.json")))
@@ -78,11 +93,12 @@ for bias in ["1.00", "1.03"]:
     n = len(files)
     label = "quality A/A (other seed)" if bias == "1.00" else "image 3% too bright"
     what = "false alarms" if bias == "1.00" else "power"
-    rows.append(f"| {label} | {n} | {flagged}/{n} = {100.0 * flagged / n:.0f}% {what} | - | 1 | - | - |")
+    rows.append(f"| {label} | {n} | {flagged}/{n} = {100.0 * flagged / n:.0f}% {what} | - | 1 | - | - | - |")
 
 pass_ms = open(os.path.join(out, "pass_ms.txt")).read().strip()
 print(f"Base: {pass_ms}\n")
 print("| change | trials | verdict rate | unknown | repetitions per side (mean) | "
-      "median head/base ratio | load average |")
-print("|---|---|---|---|---|---|---|")
+      f"median head/base ratio | detectable {PASS} slowdown reported (median, range) | "
+      "load average |")
+print("|---|---|---|---|---|---|---|---|")
 print("\n".join(rows))
