@@ -31,8 +31,15 @@ fs::path imagePath(const std::string& specName, const std::string& id) {
     return fs::path(specName) / id / "image.exr";
 }
 
-// Copies every finished configuration's image.exr into <class>/<spec>/<id>/, replacing what an
-// earlier update left there only once every copy is done.
+// A configuration's image worth storing: the changed check's base. Exact configurations gate
+// their hash instead, so theirs are not kept.
+bool storesImage(const ResultsFolder& folder, const ConfigResult& result) {
+    return result.status == "ok" && !result.exact &&
+           fs::is_regular_file(configDirectory(folder.path, result.id) / "image.exr");
+}
+
+// Copies the images worth storing into <class>/<spec>/<id>/, replacing what an earlier update
+// left there only once every copy is done.
 void storeImages(const ResultsFolder& folder, const fs::path& classDirectory) {
     const fs::path target = classDirectory / folder.specName;
     const fs::path stage =
@@ -40,11 +47,10 @@ void storeImages(const ResultsFolder& folder, const fs::path& classDirectory) {
     fs::remove_all(stage);
     try {
         for (const auto& [id, result] : folder.configs) {
-            const fs::path image = configDirectory(folder.path, id) / "image.exr";
-            if (result.status != "ok" || !fs::is_regular_file(image))
+            if (!storesImage(folder, result))
                 continue;
             fs::create_directories(stage / id);
-            fs::copy_file(image, stage / id / "image.exr");
+            fs::copy_file(configDirectory(folder.path, id) / "image.exr", stage / id / "image.exr");
         }
         fs::remove_all(target);
         if (fs::exists(stage))
@@ -62,7 +68,7 @@ json baselineJson(const ResultsFolder& folder) {
     for (const auto& [id, result] : folder.configs) {
         if (result.status != "ok")
             continue;
-        const bool hasImage = fs::is_regular_file(configDirectory(folder.path, id) / "image.exr");
+        const bool hasImage = storesImage(folder, result);
         json passes = json::object();
         for (const PassSamples& pass : result.passes)
             passes[pass.name] = summary(pass.ms);
