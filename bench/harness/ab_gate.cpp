@@ -54,6 +54,12 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
     SampleSet base{baseDir.string(), baseProvenance, spec.name, {}};
     SampleSet head{headDir.string(), headProvenance, spec.name, {}};
     ProgressBar progress("gate", selected.size());
+    const auto start = std::chrono::steady_clock::now();
+    const auto budgetLeft = [&] {
+        const double spent =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return options.budgetSeconds <= 0.0 || spent < options.budgetSeconds;
+    };
     for (const SweepConfig& config : selected) {
         progress.setDetail(config.id);
         if (!progress.enabled())
@@ -93,7 +99,8 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
             SampleSet headOne{head.name, head.provenance, head.specName, {}};
             baseOne.configs[config.id] = base.configs[config.id];
             headOne.configs[config.id] = head.configs[config.id];
-            if (failed || done >= cap || !needsMoreData(runGate(baseOne, headOne, gate)))
+            if (failed || done >= cap || !budgetLeft() ||
+                !needsMoreData(runGate(baseOne, headOne, gate)))
                 break;
             runPairs(std::min(options.step, cap - done));
         }

@@ -135,12 +135,15 @@ Comparison compareTiming(const std::vector<double>& base, const std::vector<doub
         c.verdict = Verdict::Unknown;
         c.note = "too few samples";
     } else {
+        const auto percent = [](double fraction) {
+            return std::to_string(static_cast<int>(std::ceil(100.0 * fraction))) + "%";
+        };
         c.verdict = Verdict::Unknown;
-        c.note = std::isfinite(c.detectable)
-                     ? "too noisy: could detect only slowdowns of " +
-                           std::to_string(static_cast<int>(std::ceil(100.0 * c.detectable))) +
-                           "% or more"
-                     : "too few samples for the test's level";
+        c.note = !std::isfinite(c.detectable) ? "too few samples for the test's level"
+                 : couldDetect                ? "not significant, but the interval reaches +" +
+                                     percent(c.high - 1.0) + ", beyond the threshold"
+                               : "too noisy: could detect only slowdowns of " +
+                                     percent(c.detectable) + " or more";
     }
     return c;
 }

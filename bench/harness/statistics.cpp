@@ -271,9 +271,18 @@ double detectableSlowdown(const std::vector<double>& base, const std::vector<dou
     if (smallestPValue(m, n, paired) >= alpha || !(interval.low > 0.0) ||
         !std::isfinite(interval.high))
         return INFINITY;
-    // The median's standard error from the MAD: sqrt(pi / 2) * 1.4826 * MAD / sqrt(n).
+    // The median's standard error from the MAD, sqrt(pi / 2) * 1.4826 * MAD / sqrt(n), or the
+    // mean's, SD / sqrt(n), whichever is larger: the rank tests lose power to one far-off
+    // repetition, which the MAD does not see.
     const auto medianError = [](const std::vector<double>& logs) {
-        return 1.2533 * 1.4826 * medianAbsoluteDeviation(logs) / std::sqrt(double(logs.size()));
+        const double n = double(logs.size());
+        double mean = 0.0, squares = 0.0;
+        for (double v : logs)
+            mean += v / n;
+        for (double v : logs)
+            squares += (v - mean) * (v - mean);
+        const double sd = n > 1.0 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+        return std::max(1.2533 * 1.4826 * medianAbsoluteDeviation(logs), sd) / std::sqrt(n);
     };
     const auto logs = [](const std::vector<double>& values) {
         std::vector<double> out;

@@ -61,10 +61,11 @@ RatioInterval bootstrapPairedMedianRatio(const std::vector<double>& base,
 double smallestPValue(int m, int n, bool paired);
 
 // The smallest relative slowdown (0.08 = 8%) that a comparison of these samples would call with
-// probability `power`: the standard error of the log median ratio, the larger of the one the
-// bootstrap interval's width implies (at `confidence`) and the one the samples' MAD implies
-// (the percentile bootstrap of a median runs narrow at a few samples), times the quantiles of
-// both; +infinity when the rank test with these sample counts cannot reach `alpha`.
+// probability `power`: the standard error of the log median ratio, the largest of the one the
+// bootstrap interval's width implies (at `confidence`), the one the samples' MAD implies (the
+// percentile bootstrap of a median runs narrow at a few samples) and SD / sqrt(n) (one far-off
+// repetition costs the rank tests power), times the quantiles of both; +infinity when the rank
+// test with these sample counts cannot reach `alpha`.
 double detectableSlowdown(const std::vector<double>& base, const std::vector<double>& head,
                           bool paired, const RatioInterval& interval, double confidence,
                           double alpha, double power = 0.95);

@@ -20,7 +20,7 @@ struct GateArguments {
     std::string baseBinary, headBinary, spec, out, filter;
     int repetitions = 0, step = 2, maxRepetitions = 12, device = -1;
     double threshold = 5.0, countThreshold = 1.0, alpha = 0.01, confidence = 0.99, minMs = 0.5,
-           changeFlip = 1e-3;
+           changeFlip = 1e-3, budget = 0.0;
     std::vector<std::string> passThresholds, metrics, tolerances, headEnvironment;
     std::string json, junit, markdown;
     bool strict = false, all = false, instructions = false, failOnChange = false;
@@ -117,6 +117,7 @@ void runGateCommand(const GateArguments& args) {
         options.repetitions = args.repetitions;
         options.step = std::max(1, args.step);
         options.maxRepetitions = args.maxRepetitions;
+        options.budgetSeconds = args.budget;
         options.gate = gateOptions(args, spec.metrics);
         report(harness::runAbGate(spec, options), args);
         return;
@@ -153,6 +154,10 @@ void registerGateCommand(CLI::App& app) {
     command
         ->add_option("--max-repetitions", args->maxRepetitions,
                      "A/B mode: cap of repetitions per side")
+        ->capture_default_str();
+    command
+        ->add_option("--budget", args->budget,
+                     "A/B mode: seconds after which no more repetitions are added (0: none)")
         ->capture_default_str();
     command->add_option("--device", args->device, "A/B mode: Vulkan device index");
     command->add_option("--head-env", args->headEnvironment,

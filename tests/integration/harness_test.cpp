@@ -316,15 +316,20 @@ TEST(HarnessGate, AChangedDefaultIsAChangedImageAndAnAARunIsNot) {
                      {"frames", 2},
                      {"warmup", 0},
                      {"repetitions", 2}});
-    const std::string ab = std::string("gate --base-bin ") +
-                           glint::test_support::glintExecutable() + " --head-bin " +
-                           glint::test_support::glintExecutable() + " --spec " + spec.string() +
-                           " --max-repetitions 2 --fail-on-change";
-    const Result same =
-        runGlint(ab + " --out " + (dir / "aa").string() + " --json " + (dir / "aa.json").string());
+    const std::string ab =
+        std::string("gate --base-bin ") + glint::test_support::glintExecutable() + " --head-bin " +
+        glint::test_support::glintExecutable() + " --spec " + spec.string() + " --fail-on-change";
+    // The A/A run may add repetitions up to 6 while its timings are unknown, but its budget of
+    // one second is spent by the first round.
+    const Result same = runGlint(ab + " --max-repetitions 6 --budget 1 --out " +
+                                 (dir / "aa").string() + " --json " + (dir / "aa.json").string());
     EXPECT_EQ(same.exitCode, 0) << same.out << same.err;
-    const Result changed = runGlint(ab + " --out " + (dir / "radius").string() + " --json " +
-                                    (dir / "radius.json").string() +
+    for (const json& c : readJson(dir / "aa.json")["comparisons"])
+        if (c["kind"] == "time" && c["head_samples"] != 0) {
+            EXPECT_EQ(c["head_samples"], 2) << c.dump();
+        }
+    const Result changed = runGlint(ab + " --max-repetitions 2 --out " + (dir / "radius").string() +
+                                    " --json " + (dir / "radius.json").string() +
                                     " --head-env GLINT_INJECT_DEFAULTS=ao.radius=0.8");
     EXPECT_EQ(changed.exitCode, 1) << changed.out << changed.err;
     EXPECT_NE(changed.err.find("changed image"), std::string::npos) << changed.err;
