@@ -4,7 +4,11 @@ project(glint VERSION 0.1.0 DESCRIPTION "Hybrid real-time renderer and benchmark
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Every translation unit, of libraries and executables alike, is compiled position-independent
+# with -fPIC: the executables share the libraries' precompiled Vulkan-Hpp
+# (cmake/PrecompiledHeaders.cmake), which GCC accepts only under the same code generation flags
+# (-fPIE, CMake's choice for executables, would not match).
+add_compile_options(-fPIC)
 
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_WERROR "Treat compiler warnings as errors" ON)
@@ -43,9 +47,11 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Shaders.cmake)
 include(cmake/Version.cmake)
+include(cmake/PrecompiledHeaders.cmake)
 
 enable_testing()
 
 add_subdirectory(renderer)
 add_subdirectory(bench)
 add_subdirectory(tests)
+glint_reuse_vulkan_precompiled_header("${PROJECT_SOURCE_DIR}")
