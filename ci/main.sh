@@ -20,7 +20,7 @@ glint=build/release/renderer/cli/glint
 "$glint" devices
 # A rerun continues the same commit's results; results of another build are kept aside.
 results="$out/results-$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-"$glint" sweep --spec "$spec" --out "$results" --resume
+"$glint" sweep --spec "$spec" --out "$results" --resume --reference-cache "$out/reference-cache"
 "$glint" record "$results" --db "$out/history.sqlite"
 baseline=()
 # A committed baseline of this run's driver (baselines/<class>/ci.json): the gate compares

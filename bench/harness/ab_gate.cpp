@@ -45,7 +45,8 @@ GateReport runAbGate(const SweepSpec& spec, const AbOptions& options) {
     const fs::path headDir = options.out / "head";
     prepareFolder(baseDir, spec, baseProvenance, "base");
     prepareFolder(headDir, spec, headProvenance, "head");
-    ReferenceCache references;
+    ReferenceCache references(options.referenceCache.empty() ? options.out / "reference-cache"
+                                                             : options.referenceCache);
     references.prepare(selected);
     // Repetition r of the base and of the head ran next to each other: compare them as pairs.
     GateOptions gate = options.gate;

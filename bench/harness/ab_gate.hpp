@@ -17,7 +17,8 @@ namespace glint::harness {
 struct AbOptions {
     RenderTarget base;
     RenderTarget head;
-    std::filesystem::path out; // out/base and out/head become results folders
+    std::filesystem::path out;            // out/base and out/head become results folders
+    std::filesystem::path referenceCache; // empty: <out>/reference-cache
     std::string filter;
     int repetitions = 0;     // first round per side; 0: the spec's repetitions
     int step = 2;            // repetitions added per side while a comparison is unknown

@@ -229,8 +229,16 @@ void compareQuality(const ConfigSamples& base, const ConfigSamples& head,
                                                      : c.base - c.head;
         c.ratio = c.base != 0.0 ? c.head / c.base : 1.0;
         c.low = c.high = c.ratio;
-        c.verdict = worse > c.threshold ? Verdict::Regression : Verdict::Pass;
-        c.note = worse > c.threshold ? "worse than the tolerance" : "within the tolerance";
+        // A change the reference's own noise could make is no change (scoring.hpp).
+        const json floor = head.metrics->value("noise_floor", json::object());
+        const double noiseFloor = floor.is_object() && floor.value(metric, json()).is_number()
+                                      ? floor[metric].get<double>()
+                                      : 0.0;
+        c.verdict = worse > std::max(c.threshold, noiseFloor) ? Verdict::Regression : Verdict::Pass;
+        c.note = c.verdict == Verdict::Regression ? "worse than the tolerance"
+                 : worse > c.threshold
+                     ? "within the reference's noise floor (" + std::to_string(noiseFloor) + ")"
+                     : "within the tolerance";
         out.push_back(c);
     }
 }

@@ -9,11 +9,12 @@
 #include "harness/benchmark_json.hpp"
 #include "harness/scoring.hpp"
 #include "image/image_io.hpp"
-#include "reference/reference_store.hpp"
+#include "reference/make_reference.hpp"
 #include "scene/content_hash.hpp"
 #include "scene/loader.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <fstream>
 #include <regex>
@@ -132,27 +133,91 @@ Provenance collectProvenance(const RenderTarget& target) {
     return p;
 }
 
+fs::path referenceCacheFile(const fs::path& cacheDirectory, const SweepConfig& config,
+                            const std::string& sceneContentHash) {
+    const ReferenceRender& render = *config.referenceRender;
+    ContentHasher key;
+    key.add(std::string_view(sceneContentHash))
+        .add(static_cast<std::int32_t>(config.width))
+        .add(static_cast<std::int32_t>(config.height))
+        .add(render.spp)
+        .add(std::bit_cast<std::uint64_t>(render.seconds))
+        .add(render.seed)
+        .add(std::string_view(reference::kReferenceRendererVersion));
+    const std::string budget = render.seconds > 0.0 ? std::to_string(render.seconds) + "s"
+                                                    : std::to_string(render.spp) + "spp";
+    return cacheDirectory /
+           safeName(fs::path(config.scene).stem().string() + "_" + std::to_string(config.width) +
+                    "x" + std::to_string(config.height) + "_" + budget + "_seed" +
+                    std::to_string(render.seed) + "_" + hashHex(key.value()) + ".exr");
+}
+
 void ReferenceCache::prepare(const std::vector<SweepConfig>& configs) {
-    std::map<std::string, std::string> hashes; // scene argument -> content hash
-    for (const SweepConfig& config : configs) {
-        if (!config.reference || images_.contains(*config.reference))
-            continue;
+    std::map<std::string, scene::Scene> scenes; // scene argument -> loaded scene
+    std::map<std::string, std::string> hashes;  // scene argument -> content hash
+    const auto hashOf = [&](const SweepConfig& config) -> const std::string& {
         auto hash = hashes.find(config.sceneArgument);
-        if (hash == hashes.end())
-            hash = hashes
-                       .emplace(config.sceneArgument,
-                                scene::contentHashHex(scene::loadScene(config.sceneArgument)))
-                       .first;
-        images_.emplace(*config.reference,
-                        reference::loadReference(*config.reference, hash->second));
+        if (hash == hashes.end()) {
+            scene::Scene& scene =
+                scenes.emplace(config.sceneArgument, scene::loadScene(config.sceneArgument))
+                    .first->second;
+            hash = hashes.emplace(config.sceneArgument, scene::contentHashHex(scene)).first;
+        }
+        return hash->second;
+    };
+    for (const SweepConfig& config : configs) {
+        if (!config.reference && !config.referenceRender)
+            continue;
+        fs::path path;
+        if (config.reference) {
+            path = *config.reference;
+        } else {
+            path = referenceCacheFile(cacheDirectory_, config, hashOf(config));
+            cached_[config.id] = path;
+            if (!fs::exists(path)) {
+                const ReferenceRender& render = *config.referenceRender;
+                reference::ReferenceOptions options{.width = config.width,
+                                                    .height = config.height,
+                                                    .spp = render.spp,
+                                                    .timeSeconds = render.seconds,
+                                                    .seed = render.seed};
+                const reference::MadeReference made = reference::makeReference(
+                    scenes.at(config.sceneArgument),
+                    {.scene = config.scene, .contentHash = hashOf(config)}, options);
+                fs::create_directories(cacheDirectory_);
+                image::writeExr(made.image, path);
+                ++rendered_;
+            }
+        }
+        if (!images_.contains(path))
+            images_.emplace(path, reference::loadReference(path, hashOf(config)));
     }
 }
 
+fs::path ReferenceCache::pathFor(const SweepConfig& config) const {
+    if (config.reference)
+        return *config.reference;
+    const auto it = cached_.find(config.id);
+    return it == cached_.end() ? fs::path() : it->second;
+}
+
 const image::Image* ReferenceCache::find(const SweepConfig& config) const {
-    if (!config.reference)
-        return nullptr;
-    const auto it = images_.find(*config.reference);
+    const auto it = images_.find(pathFor(config));
     return it == images_.end() ? nullptr : &it->second;
+}
+
+json ReferenceCache::describe(const SweepConfig& config) const {
+    const image::Image* image = find(config);
+    if (!image)
+        return nullptr;
+    const fs::path path = pathFor(config);
+    const reference::ReferenceInfo info = reference::readReferenceInfo(*image, path);
+    return {{"file", path.string()},
+            {"source", config.reference ? "store" : "cache"},
+            {"spp", info.spp},
+            {"seed", info.seed},
+            {"content_hash", info.contentHash},
+            {"noise_floor", reference::toJson(info.noiseFloor)}};
 }
 
 ChildResult runRepetition(const RenderTarget& target, const SweepConfig& config,
@@ -248,7 +313,9 @@ json finishConfig(const SweepConfig& config, const fs::path& dir, const Referenc
     result["timing"] = {{"frame_ms", frameMs}, {"passes", passes}};
     result["counts"] = counts;
     result["settings"] = error.empty() ? settingsOf(timingsPath(dir, 1)) : json::object();
-    result["reference"] = config.reference ? json(config.reference->string()) : json();
+    result["reference_info"] = references.describe(config);
+    result["reference"] =
+        result["reference_info"].is_null() ? json() : result["reference_info"]["file"];
     result["metrics"] = nullptr;
     result["values"] = nullptr;
     result["image_hash"] = nullptr;
@@ -313,8 +380,10 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options) {
         writeTextAtomically(runFile, run.dump(2));
     }
 
-    ReferenceCache references;
+    ReferenceCache references(options.referenceCache.empty() ? options.out / "reference-cache"
+                                                             : options.referenceCache);
     references.prepare(selected);
+    summary.referencesRendered = references.rendered();
 
     ProgressBar progress("sweep", selected.size());
     for (const SweepConfig& config : selected) {

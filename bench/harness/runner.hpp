@@ -28,14 +28,37 @@ Provenance collectProvenance(const RenderTarget& target);
 
 // Loads each reference a set of configurations needs, once, checked against the scene's current
 // content hash (a stale reference is an InputError naming the file and how to regenerate it).
+// A configuration without a committed reference but with a ReferenceRender gets one from the
+// cache directory: content-addressed by scene content hash, resolution, spp (or seconds), seed
+// and reference renderer version, rendered with the Embree reference when missing (written
+// atomically, so shards and runs that share the directory reuse it).
 class ReferenceCache {
 public:
+    explicit ReferenceCache(std::filesystem::path cacheDirectory = {})
+        : cacheDirectory_(std::move(cacheDirectory)) {}
+
     void prepare(const std::vector<SweepConfig>& configs);
     const image::Image* find(const SweepConfig& config) const;
+    // result.json's "reference_info": {"file", "source": "store" | "cache", "spp", "seed",
+    // "content_hash", "noise_floor"}, or null for an unscored configuration.
+    nlohmann::json describe(const SweepConfig& config) const;
+
+    int rendered() const { return rendered_; } // references this cache rendered
 
 private:
+    std::filesystem::path pathFor(const SweepConfig& config) const;
+
+    std::filesystem::path cacheDirectory_;
+    std::map<std::string, std::filesystem::path> cached_; // configuration id -> cache file
     std::map<std::filesystem::path, image::Image> images_;
+    int rendered_ = 0;
 };
+
+// The cache file of a rendered reference: <scene>_<W>x<H>_<spp>spp_seed<K>_<key>.exr (or
+// <seconds>s instead of <spp>spp).
+std::filesystem::path referenceCacheFile(const std::filesystem::path& cacheDirectory,
+                                         const SweepConfig& config,
+                                         const std::string& sceneContentHash);
 
 // Runs repetition `repetition` (1-based) of `config` into `dir`.
 ChildResult runRepetition(const RenderTarget& target, const SweepConfig& config,
@@ -50,6 +73,7 @@ nlohmann::json runJson(const SweepSpec& spec, const Provenance& provenance, cons
 
 struct SweepOptions {
     std::filesystem::path out;
+    std::filesystem::path referenceCache; // empty: <out>/reference-cache
     Shard shard;
     std::string filter;
     bool resume = false;
@@ -61,6 +85,7 @@ struct SweepSummary {
     int skipped = 0; // already finished (--resume)
     int ran = 0;
     int failed = 0;
+    int referencesRendered = 0; // on demand, into the reference cache
 };
 
 SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options);

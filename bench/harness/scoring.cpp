@@ -5,6 +5,7 @@
 #include "image/compare.hpp"
 #include "image/image_io.hpp"
 #include "image/metrics.hpp"
+#include "reference/reference_store.hpp"
 
 #include <cmath>
 
@@ -39,6 +40,19 @@ double meanBias(const image::Image& test, const image::Image& reference) {
     return sumReference > 0.0 ? sumTest / sumReference - 1.0 : std::nan("");
 }
 
+// The reference's own noise floor beside the scores, and the scores that lie within it: an error
+// that the reference's noise alone would produce says nothing about the image.
+void markNoiseFloor(json& metrics, const image::Image& reference) {
+    const reference::NoiseFloor floor =
+        reference::readReferenceInfo(reference, "reference").noiseFloor;
+    metrics["noise_floor"] = reference::toJson(floor);
+    json within = json::array();
+    for (const auto& [name, value] : metrics["noise_floor"].items())
+        if (metrics[name].is_number() && metrics[name].get<double>() <= value.get<double>())
+            within.push_back(name);
+    metrics["within_noise_floor"] = within;
+}
+
 } // namespace
 
 json valueCounts(const image::Image& image) {
@@ -66,6 +80,7 @@ json scoreAgainstReference(const image::Image& test, const image::Image& referen
         referenceLdr, testLdr,
         {.range = image::DynamicRange::Ldr, .referenceName = "reference", .testName = "preview"});
     metrics["flip"] = finiteOrNull(ldr.flip.mean);
+    markNoiseFloor(metrics, reference);
     image::writeDisplayPng(image::magmaHeatmap(ldr.flip.values, ldr.flip.width, ldr.flip.height),
                            dir / "flip.png");
     return metrics;

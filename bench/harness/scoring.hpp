@@ -11,7 +11,9 @@
 
 namespace glint::harness {
 
-// {"flip", "flip_hdr", "relmse", "psnr", "ssim", "welch_reject", "nan", "inf", "negative"}.
+// {"flip", "flip_hdr", "relmse", "psnr", "ssim", "welch_reject", "mean_bias", "nan", "inf",
+// "negative", "noise_floor": {"flip", "flip_hdr", "relmse"} of the reference, and
+// "within_noise_floor": the names of the scores at or below it}.
 // Writes <dir>/flip.png (LDR-FLIP heat map) and <dir>/reference.png; reads <dir>/preview.png.
 nlohmann::json scoreAgainstReference(const image::Image& test, const image::Image& reference,
                                      const std::filesystem::path& dir);

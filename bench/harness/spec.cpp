@@ -17,9 +17,9 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 const std::set<std::string> kTopLevelKeys = {
-    "name", "description", "references", "metrics", "scenes",      "resolutions",
-    "mode", "modes",       "frames",     "warmup",  "repetitions", "settings",
-    "axes", "zip",         "exclude",    "exact",   "groups",      "gate"};
+    "name",    "description", "references", "metrics",     "scenes",          "resolutions", "mode",
+    "modes",   "frames",      "warmup",     "repetitions", "settings",        "axes",        "zip",
+    "exclude", "exact",       "groups",     "gate",        "reference_render"};
 const std::set<std::string> kGroupKeys = {
     "name",   "description", "scenes",   "resolutions", "mode", "modes",   "frames",
     "warmup", "repetitions", "settings", "axes",        "zip",  "exclude", "exact"};
@@ -155,11 +155,12 @@ struct GroupFields {
 class Expander {
 public:
     Expander(const Reader& reader, const Settings& registry, fs::path specDirectory,
-             fs::path referenceStore)
+             fs::path referenceStore, std::optional<ReferenceRender> referenceRender)
         : reader_(reader)
         , registry_(registry)
         , specDirectory_(std::move(specDirectory))
-        , referenceStore_(std::move(referenceStore)) {
+        , referenceStore_(std::move(referenceStore))
+        , referenceRender_(referenceRender) {
         loadManifest();
     }
 
@@ -225,6 +226,8 @@ public:
                             continue;
                         config.exact = isExact(fields, config);
                         config.reference = referenceFor(scene, resolution);
+                        if (!config.reference && !scene.explicitNone)
+                            config.referenceRender = referenceRender_;
                         config.id = configId(config);
                         out.push_back(std::move(config));
                     }
@@ -444,8 +447,39 @@ private:
     const Settings& registry_;
     fs::path specDirectory_;
     fs::path referenceStore_;
+    std::optional<ReferenceRender> referenceRender_;
     std::map<std::tuple<std::string, int, int>, fs::path> manifest_;
 };
+
+// "reference_render": {"spp": N | "seconds": S, "seed": K}. Absent: on with the defaults when
+// the spec has a reference store (it is scored), off otherwise; null: off.
+std::optional<ReferenceRender> parseReferenceRender(const Reader& reader, const json& spec,
+                                                    bool scored) {
+    if (!spec.contains("reference_render"))
+        return scored ? std::optional(ReferenceRender{}) : std::nullopt;
+    const json& value = spec["reference_render"];
+    if (value.is_null())
+        return std::nullopt;
+    reader.checkKeys(value, "reference_render", {"spp", "seconds", "seed"});
+    if (value.contains("spp") == value.contains("seconds"))
+        reader.fail("reference_render", "give exactly one of \"spp\" and \"seconds\"");
+    ReferenceRender render;
+    if (value.contains("spp"))
+        render.spp =
+            static_cast<std::uint32_t>(reader.positiveInt(value["spp"], "reference_render.spp", 4));
+    if (value.contains("seconds")) {
+        if (!value["seconds"].is_number() || !(value["seconds"].get<double>() > 0.0) ||
+            value["seconds"].get<double>() > 86400.0)
+            reader.fail("reference_render.seconds",
+                        "must be a number of seconds in (0, 86400], got " +
+                            value["seconds"].dump());
+        render.seconds = value["seconds"].get<double>();
+    }
+    if (value.contains("seed"))
+        render.seed = static_cast<std::uint32_t>(
+            reader.positiveInt(value["seed"], "reference_render.seed", 0));
+    return render;
+}
 
 GroupFields inherit(const json& top, const json& group, const std::string& prefix) {
     GroupFields fields;
@@ -527,7 +561,8 @@ SweepSpec parseSweepSpec(const json& spec, const fs::path& path, const Settings&
     fs::path store;
     if (spec.contains("references") && !spec["references"].is_null())
         store = directory / reader.string(spec["references"], "references");
-    Expander expander(reader, settings, directory, store);
+    Expander expander(reader, settings, directory, store,
+                      parseReferenceRender(reader, spec, !store.empty()));
 
     if (spec.contains("groups")) {
         const json& groups = spec["groups"];

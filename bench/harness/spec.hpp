@@ -23,6 +23,14 @@ struct Setting {
     nlohmann::json json; // as the spec wrote it (number, boolean or choice name)
 };
 
+// How a reference missing from the spec's store is rendered on demand (spec key
+// "reference_render"): the Embree reference at `spp` samples per pixel, or for `seconds`.
+struct ReferenceRender {
+    std::uint32_t spp = 256;
+    double seconds = 0.0; // > 0: a time budget instead of spp
+    std::uint32_t seed = 1;
+};
+
 struct SweepConfig {
     std::string id;            // stable, filesystem-safe: scene-mode-WxH[-key=value...]
     std::string group;         // the group's name ("" at top level)
@@ -36,7 +44,10 @@ struct SweepConfig {
     int warmup = 2;
     int repetitions = 3;
     bool exact = false;
-    std::optional<std::filesystem::path> reference; // none: unscored (timed only)
+    std::optional<std::filesystem::path> reference; // a committed reference
+    // Without a committed reference: rendered into the reference cache (runner.hpp). Neither:
+    // unscored (timed only).
+    std::optional<ReferenceRender> referenceRender;
 };
 
 struct SweepSpec {

@@ -17,7 +17,7 @@ namespace {
 
 struct GateArguments {
     std::string baseline, results;
-    std::string baseBinary, headBinary, spec, out, filter;
+    std::string baseBinary, headBinary, spec, out, filter, referenceCache;
     int repetitions = 0, step = 2, maxRepetitions = 12, device = -1;
     double threshold = 5.0, countThreshold = 1.0, alpha = 0.01, confidence = 0.99, minMs = 0.5,
            changeFlip = 1e-3, budget = 0.0;
@@ -113,6 +113,7 @@ void runGateCommand(const GateArguments& args) {
         options.head = {std::filesystem::absolute(args.headBinary), args.device,
                         args.headEnvironment};
         options.out = args.out;
+        options.referenceCache = args.referenceCache;
         options.filter = args.filter;
         options.repetitions = args.repetitions;
         options.step = std::max(1, args.step);
@@ -147,6 +148,9 @@ void registerGateCommand(CLI::App& app) {
     command->add_option("--spec", args->spec, "A/B mode: the sweep spec");
     command->add_option("--out", args->out, "A/B mode: folder for base/ and head/ results");
     command->add_option("--filter", args->filter, "A/B mode: only configurations matching REGEX");
+    command->add_option("--reference-cache", args->referenceCache,
+                        "A/B mode: folder of references rendered on demand (default: "
+                        "<out>/reference-cache)");
     command->add_option("--repetitions", args->repetitions,
                         "A/B mode: first round per side (default: the spec's)");
     command->add_option("--step", args->step, "A/B mode: repetitions added while unknown")

@@ -1,10 +1,8 @@
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "core/progress.hpp"
 #include "image/image_io.hpp"
-#include "reference/path_tracer.hpp"
-#include "reference/reference_store.hpp"
+#include "reference/make_reference.hpp"
 #include "scene/content_hash.hpp"
 #include "scene/loader.hpp"
 
@@ -30,49 +28,27 @@ void run(const ReferenceCommandOptions& options) {
                          std::to_string(options.render.height) +
                          ": each side must be in [1, 16384]");
     const scene::Scene scene = scene::loadScene(options.scene);
-    reference::ReferenceInfo info;
-    info.scene = options.scene;
-    info.width = options.render.width;
-    info.height = options.render.height;
-    info.seed = options.render.seed;
-    info.contentHash = scene::contentHashHex(scene);
-    info.rendererVersion = reference::kReferenceRendererVersion;
+    reference::ReferenceInfo info{.scene = options.scene,
+                                  .width = options.render.width,
+                                  .height = options.render.height,
+                                  .contentHash = scene::contentHashHex(scene)};
     const std::filesystem::path out = options.store.empty() ? std::filesystem::path(options.out)
                                                             : std::filesystem::path(options.store) /
                                                                   reference::storeFileName(info);
     checkWritable(out);
 
-    const reference::RenderScene prepared(scene);
-    reference::ReferenceStatistics statistics;
-    image::Image image;
-    {
-        const bool timed = options.render.timeSeconds > 0.0;
-        ProgressBar progress("reference " + options.scene,
-                             timed ? static_cast<std::uint64_t>(options.render.timeSeconds * 10)
-                                   : options.render.spp);
-        std::uint32_t reported = 0;
-        image = reference::renderReference(prepared, options.render, statistics,
-                                           [&](std::uint32_t spp) {
-                                               progress.setDetail(std::to_string(spp) + " spp");
-                                               progress.advance(timed ? 0 : spp - reported);
-                                               reported = spp;
-                                           });
-    }
-    info.spp = statistics.spp;
-    info.seconds = statistics.seconds;
-    reference::stampReference(image, info);
-    image.attributes["glint:seconds"] = static_cast<float>(statistics.seconds);
-    // The store keeps references small: the mean in half floats (about 3 significant digits, far
-    // below the references' own noise), statistics in float, ZIP compressed.
-    image::writeExr(image, out,
-                    options.store.empty() ? image::ExrPixelType::Float : image::ExrPixelType::Half);
+    const reference::MadeReference made = reference::makeReference(scene, info, options.render);
+    info = made.info;
+    const reference::ReferenceStatistics& statistics = made.statistics;
+    image::writeExr(made.image, out);
     if (!options.store.empty())
         reference::addToStore(options.store, info);
     std::cerr << "reference " << options.scene << " " << info.width << "x" << info.height << ": "
               << statistics.spp << " spp in " << statistics.seconds << " s, "
               << statistics.paths / statistics.seconds / 1e6 << " Msamples/s, "
-              << statistics.rays / statistics.seconds / 1e6 << " Mrays/s -> " << out.string()
-              << "\n";
+              << statistics.rays / statistics.seconds / 1e6 << " Mrays/s; noise floor FLIP "
+              << info.noiseFloor.flip << ", HDR-FLIP " << info.noiseFloor.flipHdr << ", relMSE "
+              << info.noiseFloor.relmse << " -> " << out.string() << "\n";
 }
 
 } // namespace

@@ -13,7 +13,7 @@ namespace glint::cli {
 namespace {
 
 struct SweepArguments {
-    std::string spec, out, shard = "1/1", filter, db;
+    std::string spec, out, shard = "1/1", filter, db, referenceCache;
     bool resume = false;
     int device = -1;
 };
@@ -22,6 +22,7 @@ void runSweepCommand(const SweepArguments& args) {
     const harness::SweepSpec spec = harness::loadSweepSpec(args.spec, defaultSettings());
     harness::SweepOptions options;
     options.out = args.out;
+    options.referenceCache = args.referenceCache;
     options.shard = harness::parseShard(args.shard);
     options.filter = args.filter;
     options.resume = args.resume;
@@ -29,7 +30,8 @@ void runSweepCommand(const SweepArguments& args) {
     const harness::SweepSummary summary = harness::runSweep(spec, options);
     std::cout << "sweep " << spec.name << " shard " << args.shard << ": " << summary.total
               << " configuration(s), " << summary.ran << " ran, " << summary.skipped
-              << " already done, " << summary.failed << " failed -> " << args.out << "\n";
+              << " already done, " << summary.failed << " failed, " << summary.referencesRendered
+              << " reference(s) rendered -> " << args.out << "\n";
     if (!args.db.empty()) {
         const bool added = harness::recordRun(args.db, harness::loadResults(args.out));
         std::cout << (added ? "recorded in " : "already recorded in ") << args.db << "\n";
@@ -53,6 +55,9 @@ void registerSweepCommand(CLI::App& app) {
     command->add_flag("--resume", args->resume,
                       "continue a killed sweep: finished configurations are kept, not redone");
     command->add_option("--filter", args->filter, "only configurations whose id matches REGEX");
+    command->add_option("--reference-cache", args->referenceCache,
+                        "folder of references rendered on demand for resolutions the spec's store "
+                        "lacks, shared by runs and shards (default: <out>/reference-cache)");
     command->add_option("--db", args->db, "also record the run in this SQLite history");
     command->add_option("--device", args->device, "Vulkan device index (see `glint devices`)");
     command->callback([args] { runSweepCommand(*args); });

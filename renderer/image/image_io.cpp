@@ -8,12 +8,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 namespace glint::image {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+// A display value in [0,1] as the 8-bit code a PNG stores (non-finite values as 0).
+std::uint8_t toByte(float value) {
+    const float v = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
+    return static_cast<std::uint8_t>(std::lround(v * 255.0f));
+}
 
 std::string describeOiioError(std::string message) {
     message.erase(std::remove(message.begin(), message.end(), '\n'), message.end());
@@ -86,24 +93,10 @@ Image readImage(const fs::path& path) {
     return image;
 }
 
-void writeExr(const Image& image, const fs::path& path, ExrPixelType pixelType) {
+void writeExr(const Image& image, const fs::path& path) {
     checkShape(image, path);
     OIIO::ImageSpec spec(image.width, image.height, image.channelCount(), OIIO::TypeDesc::FLOAT);
     spec.channelnames = image.channels;
-    if (pixelType == ExrPixelType::Half) {
-        constexpr float kLargestHalf = 65504.0f;
-        for (int c = 0; c < image.channelCount(); ++c) {
-            const bool colour = image.channels[c] == "R" || image.channels[c] == "G" ||
-                                image.channels[c] == "B" || image.channels[c] == "A";
-            spec.channelformats.push_back(colour ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-            for (std::size_t p = 0; colour && p < image.pixelCount(); ++p)
-                if (std::abs(image.pixels[p * image.channels.size() + c]) > kLargestHalf &&
-                    std::isfinite(image.pixels[p * image.channels.size() + c]))
-                    throw InputError(path.string() + ": channel " + image.channels[c] +
-                                     " has values beyond half precision's range; write it as "
-                                     "float");
-        }
-    }
     spec.alpha_channel = -1;
     if (auto alpha = image.findChannel("A"))
         spec.alpha_channel = *alpha;
@@ -112,11 +105,10 @@ void writeExr(const Image& image, const fs::path& path, ExrPixelType pixelType) 
     writeWithOiio(path, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
 }
 
-void writePreviewPng(const Image& image, const fs::path& path, float exposure) {
-    checkShape(image, path);
+Image displayPreview(const Image& image, float exposure) {
     const auto r = image.findChannel("R"), g = image.findChannel("G"), b = image.findChannel("B");
     if (!r || !g || !b)
-        throw InputError(path.string() + ": a preview needs R, G and B channels");
+        throw std::invalid_argument("a preview needs R, G and B channels");
     Image display(image.width, image.height, {"R", "G", "B"});
     const int source[3] = {*r, *g, *b};
     for (int y = 0; y < image.height; ++y)
@@ -126,19 +118,23 @@ void writePreviewPng(const Image& image, const fs::path& path, float exposure) {
                 pixel[c] = image.at(x, y, source[c]);
             const glm::vec3 encoded = shading::tonemapToDisplay(pixel, exposure);
             for (int c = 0; c < 3; ++c)
-                display.at(x, y, c) = encoded[c];
+                display.at(x, y, c) = static_cast<float>(toByte(encoded[c])) / 255.0f;
         }
-    writeDisplayPng(display, path);
+    return display;
+}
+
+void writePreviewPng(const Image& image, const fs::path& path, float exposure) {
+    checkShape(image, path);
+    if (!image.findChannel("R") || !image.findChannel("G") || !image.findChannel("B"))
+        throw InputError(path.string() + ": a preview needs R, G and B channels");
+    writeDisplayPng(displayPreview(image, exposure), path);
 }
 
 void writeDisplayPng(const Image& image, const fs::path& path) {
     checkShape(image, path);
     std::vector<std::uint8_t> bytes(image.pixels.size());
-    for (std::size_t i = 0; i < bytes.size(); ++i) {
-        const float v =
-            std::isfinite(image.pixels[i]) ? std::clamp(image.pixels[i], 0.0f, 1.0f) : 0.0f;
-        bytes[i] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
-    }
+    for (std::size_t i = 0; i < bytes.size(); ++i)
+        bytes[i] = toByte(image.pixels[i]);
     OIIO::ImageSpec spec(image.width, image.height, image.channelCount(), OIIO::TypeDesc::UINT8);
     spec.channelnames = image.channels;
     writeWithOiio(path, spec, OIIO::TypeDesc::UINT8, bytes.data());

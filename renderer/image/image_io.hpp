@@ -9,18 +9,18 @@
 
 namespace glint::image {
 
-// Half stores the colour channels (R, G, B, A) as 16-bit floats and every other channel as
-// 32-bit: statistics such as a firefly pixel's variance overflow half's largest value, 65504.
-enum class ExrPixelType { Float, Half };
-
 // Reads any format OpenImageIO understands. 8/16-bit files come back as floats in [0,1] holding
 // the stored (sRGB-encoded) values; EXR holds linear values. Attributes of the file are kept.
 Image readImage(const std::filesystem::path& path);
 
-// Writes an OpenEXR file with every channel of the image and its attributes (ZIP compressed).
-// Throws InputError, before writing, if Half would turn a finite colour value infinite.
-void writeExr(const Image& image, const std::filesystem::path& path,
-              ExrPixelType pixelType = ExrPixelType::Float);
+// Writes an OpenEXR file with every channel of the image in 32-bit floats and its attributes
+// (ZIP compressed). Float, never half: references, whose block averages the Welch test compares
+// below half's rounding, and statistics such as a firefly's variance, beyond half's range.
+void writeExr(const Image& image, const std::filesystem::path& path);
+
+// The display-encoded values, in [0,1] and rounded to 8 bits, that writePreviewPng stores for
+// `image` (and readImage returns from that PNG). Throws std::invalid_argument without R, G, B.
+Image displayPreview(const Image& image, float exposure = 0.0f);
 
 // Writes an 8-bit sRGB PNG preview of a linear HDR image from its R, G, B channels with the
 // display transform of the tonemap pass (shading/tonemap.glsl); `exposure` in stops.

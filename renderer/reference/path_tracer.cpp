@@ -25,6 +25,8 @@ image::Image renderReference(const RenderScene& scene, const ReferenceOptions& o
     // Welford running mean and M2 per pixel and channel.
     const std::size_t pixels = std::size_t(width) * height;
     std::vector<glm::dvec3> mean(pixels, glm::dvec3(0.0)), m2(pixels, glm::dvec3(0.0));
+    std::array<std::vector<glm::dvec3>, 4> quarterSums;
+    quarterSums.fill(std::vector<glm::dvec3>(pixels, glm::dvec3(0.0)));
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
@@ -57,6 +59,7 @@ image::Image renderReference(const RenderScene& scene, const ReferenceOptions& o
                         const glm::dvec3 delta = value - mean[p];
                         mean[p] += delta / double(sampleIndex + 1);
                         m2[p] += delta * (value - mean[p]);
+                        quarterSums[sampleIndex % 4][p] += value;
                     }
                 rayTotal += rays;
             });
@@ -79,6 +82,16 @@ image::Image renderReference(const RenderScene& scene, const ReferenceOptions& o
             out[3 + c] = static_cast<float>(variance[c]);
         }
         out[6] = static_cast<float>(done);
+    }
+    for (std::uint32_t k = 0; k < 4; ++k) {
+        // Samples k, k + 4, k + 8, ... below `done`.
+        const double count = done > k ? double((done - k + 3) / 4) : 0.0;
+        image::Image& quarter = statistics.quarterMeans[k];
+        quarter = image::Image(width, height, {"R", "G", "B"});
+        for (std::size_t p = 0; p < pixels; ++p)
+            for (int c = 0; c < 3; ++c)
+                quarter.pixels[p * 3 + c] =
+                    count > 0.0 ? static_cast<float>(quarterSums[k][p][c] / count) : 0.0f;
     }
     return image;
 }

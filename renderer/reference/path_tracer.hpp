@@ -8,6 +8,7 @@
 #include "image/image.hpp"
 #include "reference/render_scene.hpp"
 
+#include <array>
 #include <functional>
 
 namespace glint::reference {
@@ -29,6 +30,10 @@ struct ReferenceStatistics {
     double seconds = 0.0;
     std::uint64_t paths = 0;
     std::uint64_t rays = 0;
+    // R, G, B means of the samples whose index is k mod 4, for k = 0..3: four independent
+    // images with a quarter of the samples each, from which the reference measures its own
+    // noise (noise_floor.hpp). The full mean is accumulated separately, so it does not change.
+    std::array<image::Image, 4> quarterMeans;
 };
 
 // Channels: R, G, B (mean), var.R, var.G, var.B (unbiased sample variance of the individual

@@ -32,6 +32,17 @@ int intAttribute(const image::Image& image, const std::string& name, const fs::p
     return std::get<int>(it->second);
 }
 
+float floatAttribute(const image::Image& image, const std::string& name, const fs::path& path,
+                     const ReferenceInfo& info) {
+    const auto it = image.attributes.find(name);
+    if (it == image.attributes.end() || !std::holds_alternative<float>(it->second))
+        throw InputError(path.string() +
+                         ": stale reference: made before references recorded their noise floor "
+                         "(attribute '" +
+                         name + "' missing); regenerate: " + regenerateCommand(info, path));
+    return std::get<float>(it->second);
+}
+
 json toJson(const ReferenceInfo& info) {
     return {{"scene", info.scene},
             {"width", info.width},
@@ -41,6 +52,7 @@ json toJson(const ReferenceInfo& info) {
             {"content_hash", info.contentHash},
             {"renderer_version", info.rendererVersion},
             {"seconds", info.seconds},
+            {"noise_floor", toJson(info.noiseFloor)},
             {"file", storeFileName(info).string()}};
 }
 
@@ -52,6 +64,13 @@ void stampReference(image::Image& image, const ReferenceInfo& info) {
     image.attributes["glint:referenceVersion"] = info.rendererVersion;
     image.attributes["glint:spp"] = static_cast<int>(info.spp);
     image.attributes["glint:seed"] = static_cast<int>(info.seed);
+    image.attributes["glint:noiseFloor.flip"] = static_cast<float>(info.noiseFloor.flip);
+    image.attributes["glint:noiseFloor.flipHdr"] = static_cast<float>(info.noiseFloor.flipHdr);
+    image.attributes["glint:noiseFloor.relmse"] = static_cast<float>(info.noiseFloor.relmse);
+}
+
+json toJson(const NoiseFloor& floor) {
+    return {{"flip", floor.flip}, {"flip_hdr", floor.flipHdr}, {"relmse", floor.relmse}};
 }
 
 ReferenceInfo readReferenceInfo(const image::Image& image, const fs::path& path) {
@@ -63,6 +82,9 @@ ReferenceInfo readReferenceInfo(const image::Image& image, const fs::path& path)
     info.seed = static_cast<std::uint32_t>(intAttribute(image, "glint:seed", path));
     info.width = image.width;
     info.height = image.height;
+    info.noiseFloor.flip = floatAttribute(image, "glint:noiseFloor.flip", path, info);
+    info.noiseFloor.flipHdr = floatAttribute(image, "glint:noiseFloor.flipHdr", path, info);
+    info.noiseFloor.relmse = floatAttribute(image, "glint:noiseFloor.relmse", path, info);
     return info;
 }
 

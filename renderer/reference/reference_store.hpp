@@ -1,12 +1,16 @@
 #pragma once
 // Reference images carry their provenance in EXR attributes (scene, content hash, renderer
-// version, spp, seed). A reference whose scene changed, or that an older reference renderer
-// made, is refused with the command that regenerates it, never silently used. The store is a
-// directory with the EXRs and manifest.json listing them.
+// version, spp, seed) and its noise floor (noise_floor.hpp). A reference whose scene changed,
+// that an older reference renderer made, or that predates the noise floor (those stored their
+// mean in half precision, whose rounding the Welch test sees as bias) is refused with the
+// command that regenerates it, never silently used. The store is a directory with the EXRs and
+// manifest.json listing them.
 
 #include "image/image.hpp"
+#include "reference/noise_floor.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace glint::reference {
@@ -20,6 +24,7 @@ struct ReferenceInfo {
     std::string contentHash;
     std::string rendererVersion;
     double seconds = 0.0;
+    NoiseFloor noiseFloor;
 };
 
 // Writes the provenance attributes into `image`.
@@ -32,6 +37,9 @@ std::string regenerateCommand(const ReferenceInfo& info, const std::filesystem::
 // Loads a reference and checks it against the scene's current content hash and the current
 // renderer version. Throws InputError naming the file, what is stale and how to regenerate.
 image::Image loadReference(const std::filesystem::path& path, const std::string& contentHash);
+
+// {"flip", "flip_hdr", "relmse"}: the names the harness scores under.
+nlohmann::json toJson(const NoiseFloor& floor);
 
 // The store: <dir>/manifest.json {"references": [ReferenceInfo + "file"]}.
 std::filesystem::path storeFileName(const ReferenceInfo& info);

@@ -37,7 +37,8 @@ void writeJson(const fs::path& path, const json& value) {
     std::ofstream(path) << value.dump(2);
 }
 
-// Four path-traced configurations of cornell at 64x36 (unscored), one frame each.
+// Four path-traced configurations of cornell at 64x36, one frame each; unscored: the store has
+// no reference at 64x36 and none is rendered on demand.
 fs::path tinySpec(const fs::path& dir, int configs = 4, int repetitions = 1) {
     json spp = json::array();
     for (int i = 1; i <= configs; ++i)
@@ -45,6 +46,7 @@ fs::path tinySpec(const fs::path& dir, int configs = 4, int repetitions = 1) {
     const fs::path spec = dir / "tiny.json";
     writeJson(spec, {{"name", "tiny"},
                      {"references", GLINT_SOURCE_DIR "/baselines/references"},
+                     {"reference_render", nullptr},
                      {"scenes", {"cornell"}},
                      {"resolutions", {"64x36"}},
                      {"mode", "pathtrace"},
@@ -147,6 +149,58 @@ TEST(HarnessSweep, ResumeAfterKillLosesAndDuplicatesNothing) {
     EXPECT_NE(readAll(log).find("cornell-pathtrace-64x36-pathtrace.spp_per_frame=1/pathtrace"),
               std::string::npos)
         << readAll(log);
+}
+
+TEST(HarnessSweep, MissingReferencesAreRenderedOnceIntoTheCacheAndReused) {
+    const fs::path dir = scratchDirectory();
+    const auto spec = [&](int spp) {
+        const fs::path path = dir / ("ondemand-" + std::to_string(spp) + ".json");
+        writeJson(path, {{"name", "ondemand"},
+                         {"references", GLINT_SOURCE_DIR "/baselines/references"},
+                         {"reference_render", {{"spp", spp}, {"seed", 3}}},
+                         {"scenes", {"cornell"}},
+                         {"resolutions", {"64x36"}},
+                         {"mode", "pathtrace"},
+                         {"frames", 1},
+                         {"warmup", 0},
+                         {"repetitions", 1}});
+        return path;
+    };
+    const auto sweep = [&](const fs::path& specFile, const std::string& out) {
+        return runGlint("sweep --spec " + specFile.string() + " --out " + (dir / out).string() +
+                        " --reference-cache " + (dir / "cache").string());
+    };
+    const auto cached = [&] {
+        std::set<std::string> files;
+        for (const auto& entry : fs::directory_iterator(dir / "cache"))
+            files.insert(entry.path().filename().string());
+        return files;
+    };
+    const Result first = sweep(spec(16), "first");
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_NE(first.out.find("1 reference(s) rendered"), std::string::npos) << first.out;
+    ASSERT_EQ(cached().size(), 1u);
+    const std::string id = "cornell-pathtrace-64x36";
+    const json scored = readJson(dir / "first/configs" / id / "result.json");
+    ASSERT_TRUE(scored["reference_info"].is_object()) << scored.dump();
+    EXPECT_EQ(scored["reference_info"]["source"], "cache");
+    EXPECT_EQ(scored["reference_info"]["spp"], 16);
+    EXPECT_EQ(scored["reference_info"]["seed"], 3);
+    ASSERT_TRUE(scored["metrics"]["flip"].is_number()) << "scored at a resolution the store lacks";
+    EXPECT_GT(scored["metrics"]["noise_floor"]["relmse"].get<double>(), 0.0);
+    EXPECT_TRUE(scored["metrics"]["within_noise_floor"].is_array());
+
+    const Result second = sweep(spec(16), "second");
+    ASSERT_EQ(second.exitCode, 0) << second.out;
+    EXPECT_NE(second.out.find("0 reference(s) rendered"), std::string::npos) << second.out;
+    EXPECT_EQ(cached().size(), 1u) << "reused, not rendered again";
+    const json again = readJson(dir / "second/configs" / id / "result.json");
+    EXPECT_EQ(again["reference"], scored["reference"]);
+    EXPECT_EQ(again["metrics"]["relmse"], scored["metrics"]["relmse"]);
+
+    const Result more = sweep(spec(32), "more");
+    ASSERT_EQ(more.exitCode, 0) << more.out;
+    EXPECT_EQ(cached().size(), 2u) << "another spp is another reference";
 }
 
 TEST(HarnessSweep, ShardsMergeAndGate) {

@@ -58,34 +58,6 @@ TEST(ImageIo, ExrRoundTripPreservesFloatsChannelsAndMetadata) {
     EXPECT_EQ(std::get<float>(back.attributes.at("glint:exposure")), 1.25f);
 }
 
-TEST(ImageIo, HalfExrRoundsToHalfPrecision) {
-    Image image(4, 1, {"R", "G", "B"});
-    image.pixels = {1.0f, 0.5f, 3.14159f, 1000.0f, 1e-3f, 0.1f, 2.0f, 4.0f, 8.0f, 0.0f, 1.0f, 2.0f};
-    const fs::path path = scratch("half.exr");
-    glint::image::writeExr(image, path, glint::image::ExrPixelType::Half);
-    const Image back = glint::image::readImage(path);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-        EXPECT_NEAR(back.pixels[i], image.pixels[i], std::abs(image.pixels[i]) * 1e-3f);
-    EXPECT_NE(back.pixels[2], image.pixels[2]) << "pi is not representable in half precision";
-}
-
-TEST(ImageIo, HalfExrKeepsStatisticsInFloatAndRefusesColourOverflow) {
-    Image image(2, 1, {"R", "G", "B", "var.R", "spp"});
-    image.pixels = {1.0f, 2.0f, 3.0f, 4.0e9f, 1024.0f, 0.5f, 0.25f, 60000.0f, 1.0e-9f, 7.0f};
-    const fs::path path = scratch("half-statistics.exr");
-    glint::image::writeExr(image, path, glint::image::ExrPixelType::Half);
-    const Image back = glint::image::readImage(path);
-    EXPECT_EQ(channelValue(back, 0, 0, "var.R"), 4.0e9f) << "beyond half's range: kept in float";
-    EXPECT_EQ(channelValue(back, 1, 0, "var.R"), 1.0e-9f) << "below half's precision: float";
-    EXPECT_EQ(channelValue(back, 0, 0, "spp"), 1024.0f);
-    EXPECT_NEAR(channelValue(back, 1, 0, "B"), 60000.0f, 60000.0f * 1e-3f);
-
-    image.pixels[1] = 70000.0f; // a colour value half cannot hold
-    EXPECT_THROW(
-        glint::image::writeExr(image, scratch("overflow.exr"), glint::image::ExrPixelType::Half),
-        glint::InputError);
-}
-
 TEST(ImageIo, PreviewPngUsesTheDocumentedCurve) {
     Image image(4, 1, {"R", "G", "B"});
     image.pixels = {0.0f, 0.0f, 0.0f, 0.2140f, 0.2140f, 0.2140f,

@@ -100,9 +100,15 @@ json side(const ConfigResult& config, const std::string& name, const fs::path& s
         if (pass.is_object() && pass.contains("name") && pass.contains("ms"))
             s["passes"].push_back({{"name", pass["name"]}, {"ms", spread(samples(pass["ms"]))}});
     s["metrics"] = numericMetrics(r);
+    // The reference's noise floor and the scores within it (harness/scoring.hpp).
+    const json metrics = r.value("metrics", json());
+    s["noise_floor"] = metrics.is_object() ? metrics.value("noise_floor", json()) : json();
+    s["within_noise_floor"] =
+        metrics.is_object() ? metrics.value("within_noise_floor", json::array()) : json::array();
     s["status"] = r.value("status", "ok");
     s["error"] = r.contains("error") ? r["error"] : json(nullptr);
-    for (const char* key : {"image_hash", "wall_s", "counts", "reference", "repetitions"})
+    for (const char* key :
+         {"image_hash", "wall_s", "counts", "reference", "reference_info", "repetitions"})
         s[key] = r.contains(key) ? r[key] : json(nullptr);
     s["images"] = {
         {"preview", copyIfPresent(config.dir / "preview.png", stage, img / (name + ".png"))},

@@ -222,6 +222,22 @@ TEST(Gate, VerdictsPerPassFrameCountAndQuality) {
     EXPECT_NE(gateMarkdown(report).find("| regression |"), std::string::npos);
 }
 
+TEST(Gate, AQualityChangeWithinTheReferencesNoiseFloorIsNoRegression) {
+    SampleSet base = sampleSet("base"), head = sampleSet("head");
+    base.configs["a"] = config("a");
+    head.configs["a"] = config("a");
+    (*head.configs["a"].metrics)["flip"] = 0.12; // +20%: beyond the 5% tolerance
+    (*head.configs["a"].metrics)["noise_floor"] = {{"flip", 0.03}, {"relmse", 0.0}};
+    GateReport report = runGate(base, head, GateOptions{});
+    ASSERT_NE(find(report, "quality", "flip"), nullptr);
+    EXPECT_EQ(find(report, "quality", "flip")->verdict, Verdict::Pass);
+    EXPECT_NE(find(report, "quality", "flip")->note.find("noise floor"), std::string::npos);
+
+    (*head.configs["a"].metrics)["flip"] = 0.14; // the change (0.04) exceeds the floor (0.03)
+    report = runGate(base, head, GateOptions{});
+    EXPECT_EQ(find(report, "quality", "flip")->verdict, Verdict::Regression);
+}
+
 TEST(Gate, IdenticalRunsPass) {
     SampleSet base = sampleSet("base"), head = sampleSet("head");
     base.configs["a"] = config("a");

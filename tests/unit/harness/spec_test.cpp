@@ -85,8 +85,8 @@ TEST(SweepSpec, ExactPatternsMarkConfigurations) {
     EXPECT_FALSE(s.configs[1].exact);
 }
 
-TEST(SweepSpec, ReferencesComeFromTheStoreAtTheirResolutionOnly) {
-    const auto dir = scratchDirectory();
+// cornell at 64x36 and 32x18, with a store (dir/refs) that has 64x36 only.
+json specWithStore(const std::filesystem::path& dir) {
     testing::writeJson(
         dir / "refs" / "manifest.json",
         {{"references",
@@ -94,11 +94,42 @@ TEST(SweepSpec, ReferencesComeFromTheStoreAtTheirResolutionOnly) {
     json spec = base();
     spec["resolutions"] = {"64x36", "32x18"};
     spec["references"] = "refs";
+    return spec;
+}
+
+TEST(SweepSpec, ReferencesComeFromTheStoreAtTheirResolutionOnly) {
+    const auto dir = scratchDirectory();
+    json spec = specWithStore(dir);
     const SweepSpec s = parse(spec, dir / "spec.json");
     ASSERT_EQ(s.configs.size(), 2u);
     ASSERT_TRUE(s.configs[0].reference.has_value());
     EXPECT_EQ(s.configs[0].reference->filename(), "cornell_64x36.exr");
-    EXPECT_FALSE(s.configs[1].reference.has_value()) << "no reference at 32x18: unscored";
+    EXPECT_FALSE(s.configs[1].reference.has_value()) << "none committed at 32x18";
+}
+
+TEST(SweepSpec, ReferencesMissingFromTheStoreAreRenderedOnDemand) {
+    const auto dir = scratchDirectory();
+    json spec = specWithStore(dir);
+    SweepSpec s = parse(spec, dir / "spec.json");
+    ASSERT_EQ(s.configs.size(), 2u);
+    EXPECT_FALSE(s.configs[0].referenceRender) << "the store has 64x36";
+    ASSERT_TRUE(s.configs[1].referenceRender) << "a scored spec renders what its store lacks";
+    EXPECT_EQ(s.configs[1].referenceRender->spp, 256u);
+    EXPECT_EQ(s.configs[1].referenceRender->seed, 1u);
+
+    spec["reference_render"] = {{"seconds", 2.5}, {"seed", 4}};
+    s = parse(spec, dir / "spec.json");
+    ASSERT_TRUE(s.configs[1].referenceRender);
+    EXPECT_EQ(s.configs[1].referenceRender->seconds, 2.5);
+    EXPECT_EQ(s.configs[1].referenceRender->seed, 4u);
+
+    spec["reference_render"] = nullptr;
+    EXPECT_FALSE(parse(spec, dir / "spec.json").configs[1].referenceRender) << "null: off";
+    EXPECT_FALSE(parse(base()).configs[0].referenceRender) << "an unscored spec stays unscored";
+    json none = base();
+    none["scenes"] = json::array({{{"name", "cornell"}, {"reference", nullptr}}});
+    none["reference_render"] = {{"spp", 64}};
+    EXPECT_FALSE(parse(none).configs[0].referenceRender) << "a scene's \"reference\": null wins";
 }
 
 TEST(SweepSpec, ErrorsNameTheFilePathAndProblem) {
@@ -132,6 +163,15 @@ TEST(SweepSpec, ErrorsNameTheFilePathAndProblem) {
     spec = base();
     spec["repetitions"] = 0;
     expectError(spec, "repetitions", "integer >= 1");
+    spec = base();
+    spec["reference_render"] = {{"spp", 64}, {"seconds", 3}};
+    expectError(spec, "reference_render", "exactly one of");
+    spec = base();
+    spec["reference_render"] = {{"spp", 64}, {"sed", 3}};
+    expectError(spec, "reference_render.sed", "unknown key");
+    spec = base();
+    spec["reference_render"] = {{"spp", 2}};
+    expectError(spec, "reference_render.spp", "integer >= 4");
     spec = base();
     spec["axes"] = {{"ao", {0}}};
     spec["zip"] = json::array({{{"ao", {1}}}});

@@ -247,11 +247,21 @@
       row('  pass ' + name + ' ms', hp && hp.ms.median, bp && bp.ms.median, true, 3, [msSpread(hp && hp.ms), msSpread(bp && bp.ms)]);
     }
     const metricNames = [['flip', true], ['flip_hdr', true], ['relmse', true], ['psnr', false], ['ssim', false], ['welch_reject', true], ['nan', true], ['inf', true], ['negative', true]];
+    const withinFloor = m => (hs.within_noise_floor || []).includes(m);
     for (const [m, lower] of metricNames) {
       const hv = hs.metrics ? hs.metrics[m] : undefined, bv = bs.metrics ? bs.metrics[m] : undefined;
       if (hv === undefined && bv === undefined) continue;
-      row(m, hv, bv, lower, m === 'nan' || m === 'inf' || m === 'negative' ? 0 : undefined);
+      row(withinFloor(m) ? m + ' (within the reference\'s noise floor)' : m, hv, bv, lower,
+        m === 'nan' || m === 'inf' || m === 'negative' ? 0 : undefined);
     }
+    // What the reference's own noise alone scores: a score at or below it says nothing.
+    for (const m of ['flip', 'flip_hdr', 'relmse']) {
+      const hf = hs.noise_floor ? hs.noise_floor[m] : undefined, bf = bs.noise_floor ? bs.noise_floor[m] : undefined;
+      if (isNum(hf) || isNum(bf)) row('  reference noise floor ' + m, hf, bf, true);
+    }
+    const info = hs.reference_info || bs.reference_info;
+    if (info) rows.push(el('tr', {}, el('td', { text: 'reference' }), el('td', { colspan: 4, class: 'mono', text:
+      info.spp + ' spp, seed ' + info.seed + ', ' + (info.source === 'cache' ? 'rendered on demand: ' : 'committed: ') + info.file })));
     // Low-noise counts ({pass: {counter: [per repetition]}}): medians.
     const countMedian = (counts, pass, name) => {
       const v = counts && counts[pass] && counts[pass][name];
