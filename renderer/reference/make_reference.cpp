@@ -27,7 +27,7 @@ MadeReference makeReference(const scene::Scene& scene, ReferenceInfo info,
     info.rendererVersion = kReferenceRendererVersion;
     info.spp = made.statistics.spp;
     info.seconds = made.statistics.seconds;
-    info.noiseFloor = measureNoiseFloor(made.statistics.quarterMeans);
+    info.noiseFloor = measureNoiseFloor(made.image, made.statistics.quarterMeans);
     stampReference(made.image, info);
     made.image.attributes["glint:seconds"] = static_cast<float>(made.statistics.seconds);
     made.info = std::move(info);

@@ -18,13 +18,13 @@ image::Image average(const image::Image& a, const image::Image& b) {
     return mean;
 }
 
-struct Errors {
-    double flip, flipHdr, relmse;
+struct FlipErrors {
+    double ldr, hdr;
 };
 
-Errors errorsBetween(const image::Image& reference, const image::Image& test) {
+FlipErrors flipBetween(const image::Image& reference, const image::Image& test) {
     return {image::ldrFlip(image::displayPreview(reference), image::displayPreview(test)).mean,
-            image::hdrFlip(reference, test).mean, image::relativeMeanSquaredError(reference, test)};
+            image::hdrFlip(reference, test).mean};
 }
 
 } // namespace
@@ -38,17 +38,38 @@ NoiseFloorFit fitNoiseFloor(double halves, double quarters) {
     return fit;
 }
 
-NoiseFloor measureNoiseFloor(const std::array<image::Image, 4>& quarterMeans) {
+double relMseFloor(const image::Image& reference) {
+    const std::array<int, 3> mean = image::rgbChannelIndices(reference);
+    const std::array<const char*, 3> varianceNames = {"var.R", "var.G", "var.B"};
+    std::array<int, 3> variance{};
+    for (int c = 0; c < 3; ++c)
+        variance[c] = *reference.findChannel(varianceNames[c]);
+    const int samples = *reference.findChannel("spp");
+    double sum = 0.0;
+    for (int y = 0; y < reference.height; ++y)
+        for (int x = 0; x < reference.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double value = reference.at(x, y, mean[c]);
+                const double n = reference.at(x, y, samples);
+                if (n > 0.0)
+                    sum += reference.at(x, y, variance[c]) / n /
+                           (value * value + image::kRelMseEpsilon);
+            }
+    return sum / (3.0 * double(reference.pixelCount()));
+}
+
+NoiseFloor measureNoiseFloor(const image::Image& reference,
+                             const std::array<image::Image, 4>& quarterMeans) {
     const auto& q = quarterMeans;
     // Quarters hold samples k mod 4; with a sample count that is not a multiple of 4 the first
     // quarters have one sample more, a difference the floor does not resolve.
-    const Errors halves = errorsBetween(average(q[0], q[1]), average(q[2], q[3]));
-    const Errors first = errorsBetween(q[0], q[1]);
-    const Errors second = errorsBetween(q[2], q[3]);
+    const FlipErrors halves = flipBetween(average(q[0], q[1]), average(q[2], q[3]));
+    const FlipErrors first = flipBetween(q[0], q[1]);
+    const FlipErrors second = flipBetween(q[2], q[3]);
     NoiseFloor floor;
-    floor.flip = fitNoiseFloor(halves.flip, 0.5 * (first.flip + second.flip)).floor;
-    floor.flipHdr = fitNoiseFloor(halves.flipHdr, 0.5 * (first.flipHdr + second.flipHdr)).floor;
-    floor.relmse = halves.relmse / 4.0;
+    floor.flip = fitNoiseFloor(halves.ldr, 0.5 * (first.ldr + second.ldr)).floor;
+    floor.flipHdr = fitNoiseFloor(halves.hdr, 0.5 * (first.hdr + second.hdr)).floor;
+    floor.relmse = relMseFloor(reference);
     return floor;
 }
 

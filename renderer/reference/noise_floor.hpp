@@ -3,15 +3,18 @@
 // against the reference cannot go below this floor however good the image, so a score within it
 // (or a change of score smaller than it) says nothing.
 //
-// Measured from the four quarter images of its samples (ReferenceStatistics::quarterMeans):
-// the error between two independent halves, h = metric(half B, half A), and between two quarter
-// pairs, q = mean(metric(q1, q0), metric(q3, q2)). The difference of two independent estimates
-// has sqrt(2) times the noise of one, and halving the samples multiplies the noise by sqrt(2),
-// so h is the metric at 2 times the full reference's noise and q at 2 sqrt(2) times.
-// - relMSE grows with the noise's variance, for any unbiased estimator: floor = h / 4.
-// - FLIP has no closed form; it is taken to grow as a power k of the noise, and k is fitted from
-//   the two points: k = log(q / h) / log(sqrt 2), floor = h / 2^k (k is clamped to [0, 2]).
-//   The exponent comes out per reference (about 0.6 to 0.9 on the built-in scenes).
+// - relMSE, whose denominator is the reference's own value, is the delta method's expectation
+//   for a noise-free image: the mean over pixels and channels of (s^2 / n) / (ref^2 + epsilon),
+//   from the reference's variance and sample count. (Two halves would also count noise on the
+//   test side, where a firefly is not divided by its own value: on picapica that made a floor
+//   60 times the hybrid frame's whole error.)
+// - FLIP has no closed form. It is measured between two independent halves of the samples,
+//   h = FLIP(half B, half A), and between two pairs of quarters, q = mean(FLIP(q1, q0),
+//   FLIP(q3, q2)) (ReferenceStatistics::quarterMeans). The difference of two independent
+//   estimates has sqrt(2) times the noise of one, and halving the samples multiplies the noise by
+//   sqrt(2), so h is FLIP at 2 times the full reference's noise and q at 2 sqrt(2) times. FLIP is
+//   taken to grow as a power k of the noise, fitted from the two points:
+//   k = log(q / h) / log(sqrt 2), floor = h / 2^k (k clamped to [0, 2]).
 
 #include "image/image.hpp"
 
@@ -25,9 +28,14 @@ struct NoiseFloor {
     double relmse = 0.0;
 };
 
-NoiseFloor measureNoiseFloor(const std::array<image::Image, 4>& quarterMeans);
+// `reference` has R, G, B, var.R, var.G, var.B and spp (renderReference's image).
+NoiseFloor measureNoiseFloor(const image::Image& reference,
+                             const std::array<image::Image, 4>& quarterMeans);
 
-// The floor-relevant pieces, for tests and for the record: h and q of one metric.
+// The mean of (s^2 / n) / (ref^2 + epsilon): relMSE's floor.
+double relMseFloor(const image::Image& reference);
+
+// FLIP's fit from h and q.
 struct NoiseFloorFit {
     double halves = 0.0;   // h
     double quarters = 0.0; // q

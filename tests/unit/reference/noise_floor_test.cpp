@@ -1,3 +1,4 @@
+#include "image/flip.hpp"
 #include "image/metrics.hpp"
 #include "reference/noise_floor.hpp"
 #include "reference/path_tracer.hpp"
@@ -21,44 +22,55 @@ TEST(NoiseFloor, FitsThePowerOfTheNoiseFromHalvesAndQuarters) {
     EXPECT_EQ(reference::fitNoiseFloor(0.0, 0.0).floor, 0.0) << "a noise-free reference";
 }
 
-TEST(NoiseFloor, RelMseFloorOfGaussianNoiseIsItsClosedForm) {
-    // Quarters = truth + N(0, sigma): the full mean has variance sigma^2 / 4, so its relMSE
-    // against the truth is sigma^2 / 4 / (truth^2 + epsilon).
-    constexpr double kTruth = 0.5, kSigma = 0.02;
+TEST(NoiseFloor, RelMseFloorIsTheVarianceOfTheMeanOverTheReferenceSquared) {
+    image::Image reference(2, 1, {"R", "G", "B", "var.R", "var.G", "var.B", "spp"});
+    reference.pixels = {0.5f, 0.5f, 0.5f, 0.26f, 0.26f, 0.26f, 100.0f, //
+                        0.0f, 0.0f, 0.0f, 0.0f,  0.0f,  0.0f,  100.0f};
+    // (0.26 / 100) / (0.25 + 0.01) = 0.01 in one pixel, 0 in the other.
+    EXPECT_NEAR(reference::relMseFloor(reference), 0.005, 1e-9);
+}
+
+TEST(NoiseFloor, FlipFloorOfGaussianQuartersIsPositiveAndBelowTheHalves) {
     std::mt19937 random(5);
-    std::normal_distribution<float> noise(0.0f, static_cast<float>(kSigma));
+    std::normal_distribution<float> noise(0.0f, 0.02f);
     std::array<image::Image, 4> quarters;
     for (image::Image& quarter : quarters) {
-        quarter = image::Image(96, 96, {"R", "G", "B"});
+        quarter = image::Image(64, 64, {"R", "G", "B"});
         for (float& value : quarter.pixels)
-            value = static_cast<float>(kTruth) + noise(random);
+            value = 0.5f + noise(random);
     }
-    const double expected = kSigma * kSigma / 4.0 / (kTruth * kTruth + image::kRelMseEpsilon);
-    const reference::NoiseFloor floor = reference::measureNoiseFloor(quarters);
-    // 27648 squared differences: the estimate's relative standard deviation is about 1%.
-    EXPECT_NEAR(floor.relmse, expected, 0.05 * expected);
+    image::Image reference(64, 64, {"R", "G", "B", "var.R", "var.G", "var.B", "spp"}, 4.0f);
+    const reference::NoiseFloor floor = reference::measureNoiseFloor(reference, quarters);
     EXPECT_GT(floor.flipHdr, 0.0);
     EXPECT_GT(floor.flip, 0.0);
 }
 
-// The floor a reference predicts for itself is the error it has against a far better one: the
-// independent check of the halves-and-quarters extrapolation.
-TEST(NoiseFloor, PredictsTheErrorOfAReferenceAgainstAConvergedOne) {
+// The floor a reference predicts for itself is the error that a far better image has against
+// it: the independent check of the floor.
+TEST(NoiseFloor, PredictsTheErrorOfAConvergedImageAgainstTheReference) {
     const scene::Scene scene = scene::loadScene("cornell");
     const reference::RenderScene prepared(scene);
     reference::ReferenceOptions options{.width = 64, .height = 36, .spp = 64, .seed = 1};
     reference::ReferenceStatistics statistics;
-    const image::Image test = reference::renderReference(prepared, options, statistics);
-    const reference::NoiseFloor predicted = reference::measureNoiseFloor(statistics.quarterMeans);
+    const image::Image noisy = reference::renderReference(prepared, options, statistics);
+    const reference::NoiseFloor predicted =
+        reference::measureNoiseFloor(noisy, statistics.quarterMeans);
     options.spp = 2048;
     options.seed = 2;
     reference::ReferenceStatistics converged;
     const image::Image truth = reference::renderReference(prepared, options, converged);
-    const reference::NoiseFloor truthFloor = reference::measureNoiseFloor(converged.quarterMeans);
-
-    // relMSE adds: the test's own floor plus the converged reference's (1/32 of it).
-    const double actual = image::relativeMeanSquaredError(truth, test);
-    EXPECT_NEAR(actual / (predicted.relmse + truthFloor.relmse), 1.0, 0.25)
-        << "actual " << actual << ", predicted " << predicted.relmse;
+    const reference::NoiseFloor truthFloor =
+        reference::measureNoiseFloor(truth, converged.quarterMeans);
     EXPECT_LT(truthFloor.relmse, predicted.relmse / 16.0) << "32x the samples";
+    EXPECT_LT(truthFloor.flipHdr, predicted.flipHdr / 2.0);
+
+    // The 64-spp render as the reference, the converged one as the image scored against it.
+    // Measured: relMSE 1.12 times the prediction (the converged image's own noise adds 3%),
+    // HDR-FLIP 1.30 times: the fit extrapolates from quarters of only 16 spp here (from 256 spp
+    // in a committed reference, where FLIP's floors hold to about 10%; renderer/reference/
+    // README.md). The bounds keep the measured values with room for a change of estimator.
+    const double relmse = image::relativeMeanSquaredError(noisy, truth);
+    EXPECT_NEAR(relmse / predicted.relmse, 1.0, 0.25) << relmse << " vs " << predicted.relmse;
+    const double flip = image::hdrFlip(noisy, truth).mean;
+    EXPECT_NEAR(flip / predicted.flipHdr, 1.0, 0.5) << flip << " vs " << predicted.flipHdr;
 }
