@@ -2,7 +2,8 @@
 // scene (what a CPU-against-CPU control is) must be rejected at most at the nominal rate on
 // every built-in scene, through the store's file format, while a 3% bias over a tenth of the
 // image is found. (Half-precision means in the store once made picapica's control reject 22% of
-// its blocks at 320x180: block averages of 1024 spp are finer than half's rounding.)
+// its blocks at 320x180: block averages of 1024 spp are finer than half's rounding.) Label
+// `validation`: seconds of path tracing, run in the release suite only.
 #include "image/image_io.hpp"
 #include "image/welch.hpp"
 #include "reference/path_tracer.hpp"
