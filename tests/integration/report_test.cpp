@@ -83,7 +83,12 @@ void writeConfig(const fs::path& dir, const std::string& id, const std::string& 
                    {"exact", false},
                    {"timing", {{"frame_ms", frameMs}, {"passes", passes}}},
                    {"counts", json::object()},
-                   {"metrics", {{"flip", flip}, {"relmse", flip / 10}, {"psnr", 30.0}}},
+                   {"metrics",
+                    {{"flip", flip},
+                     {"relmse", flip / 10},
+                     {"psnr", 30.0},
+                     {"noise_floor", {{"flip", 0.05}, {"flip_hdr", 0.06}, {"relmse", 0.001}}},
+                     {"within_noise_floor", json::array({"relmse"})}}},
                    {"reference", nullptr},
                    {"image_hash", "h" + std::to_string(imageScale)},
                    {"wall_s", 1.0}}
@@ -169,6 +174,10 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     EXPECT_EQ(a["comparison"]["verdict"], "regression");
     EXPECT_NEAR(a["comparison"]["frame"]["ratio"].get<double>(), 2.0, 1e-9);
     EXPECT_FALSE(a["head_vs_base"]["identical"].get<bool>());
+    // The reference's noise floor beside the scores, and which scores lie within it.
+    EXPECT_EQ(a["head"]["noise_floor"]["flip"], 0.05);
+    EXPECT_EQ(a["head"]["within_noise_floor"], json::array({"relmse"}));
+    EXPECT_FALSE(a["head"]["metrics"].contains("noise_floor")) << "metrics stay numbers";
     EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["verdict"], "unchanged");
     EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["frame"]["change"],
               "too few repetitions");
