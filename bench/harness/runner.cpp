@@ -5,6 +5,7 @@
 #include "core/hash.hpp"
 #include "core/host_cpu.hpp"
 #include "core/progress.hpp"
+#include "core/quantile.hpp"
 #include "core/version.hpp"
 #include "harness/benchmark_json.hpp"
 #include "harness/scoring.hpp"
@@ -27,14 +28,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-double median(std::vector<double> values) {
-    if (values.empty())
-        return 0.0;
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 std::vector<std::string> deviceArguments(const RenderTarget& target) {
     if (target.device < 0)
@@ -334,7 +327,8 @@ json finishConfig(const SweepConfig& config, const fs::path& dir, const Referenc
     result["status"] = error.empty() ? "ok" : "failed";
     if (!error.empty())
         result["error"] = error;
-    result["median_frame_ms"] = median(frameMs);
+    // A failed configuration without a repetition keeps the 0 earlier readers expect.
+    result["median_frame_ms"] = frameMs.empty() ? 0.0 : median(frameMs);
     writeTextAtomically(dir / "result.json", result.dump(2));
     return result;
 }

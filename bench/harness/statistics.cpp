@@ -6,30 +6,12 @@
 
 namespace glint::harness {
 
-double median(std::vector<double> values) {
-    if (values.empty())
-        return std::nan("");
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 double medianAbsoluteDeviation(const std::vector<double>& values) {
     const double m = median(values);
     std::vector<double> deviations;
     for (double v : values)
         deviations.push_back(std::abs(v - m));
     return median(deviations);
-}
-
-double quantile(std::vector<double> values, double q) {
-    if (values.empty())
-        return std::nan("");
-    std::sort(values.begin(), values.end());
-    const double position = std::clamp(q, 0.0, 1.0) * double(values.size() - 1);
-    const auto below = static_cast<std::size_t>(std::floor(position));
-    const std::size_t above = std::min(below + 1, values.size() - 1);
-    return values[below] + (position - double(below)) * (values[above] - values[below]);
 }
 
 namespace {
@@ -125,14 +107,6 @@ struct SplitMix64 {
         return z ^ (z >> 31);
     }
 };
-
-double medianInPlace(std::vector<double>& values) {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    const double upper = values[values.size() / 2];
-    if (values.size() % 2)
-        return upper;
-    return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + values.size() / 2));
-}
 
 double resampledMedian(const std::vector<double>& sample, SplitMix64& random,
                        std::vector<double>& scratch) {

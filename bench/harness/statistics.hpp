@@ -1,20 +1,20 @@
 #pragma once
-// Statistics for the gate: medians and spread, the Mann-Whitney U test (exact for small samples
-// without ties, else the normal approximation with tie and continuity corrections, as SciPy and
-// Google Benchmark's compare.py compute it), and a deterministic bootstrap confidence interval of
-// the ratio of medians. For paired samples (the A/B gate's interleaved runs): the Wilcoxon
-// signed-rank test and a bootstrap of the median of the pairs' ratios.
+// Statistics for the gate: spread (the median and quantiles are core/quantile.hpp's), the
+// Mann-Whitney U test (exact for small samples without ties, else the normal approximation with
+// tie and continuity corrections, as SciPy and Google Benchmark's compare.py compute it), and a
+// deterministic bootstrap confidence interval of the ratio of medians. For paired samples (the A/B
+// gate's interleaved runs): the Wilcoxon signed-rank test and a bootstrap of the median of the
+// pairs' ratios.
+
+#include "core/quantile.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace glint::harness {
 
-double median(std::vector<double> values);
 // Median absolute deviation from the median (unscaled).
 double medianAbsoluteDeviation(const std::vector<double>& values);
-// Linear-interpolation quantile, q in [0, 1].
-double quantile(std::vector<double> values, double q);
 
 struct MannWhitney {
     double u = 0.0;      // U of the first sample

@@ -4,6 +4,7 @@
 #include "accel/test_rays.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/quantile.hpp"
 #include "pipeline/timings_report.hpp"
 #include "scene/loader.hpp"
 
@@ -26,12 +27,6 @@ struct TraceTestOptions {
     double minAgreement = 0.9999;
     bool json = false;
 };
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 template <typename F> double wallMs(F&& f) {
     const auto start = std::chrono::steady_clock::now();

@@ -1,6 +1,7 @@
 #include "pipeline/timings_report.hpp"
 
 #include "core/host_cpu.hpp"
+#include "core/quantile.hpp"
 #include "core/version.hpp"
 
 #include <algorithm>
@@ -18,12 +19,6 @@ double percentile(std::vector<double> values, double p) {
     std::sort(values.begin(), values.end());
     const auto rank = static_cast<std::size_t>(std::ceil(p * values.size()));
     return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 std::string scopePath(const gpu::FrameTimings& frame, int index) {

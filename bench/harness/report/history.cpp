@@ -1,6 +1,7 @@
 #include "report/history.hpp"
 
 #include "core/error.hpp"
+#include "core/quantile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -102,13 +103,10 @@ void markRegressions(json& points, const std::string& metric) {
             previous.push_back(points[j]["value"]);
         bool regression = false;
         if (!previous.empty()) {
-            std::sort(previous.begin(), previous.end());
-            const std::size_t n = previous.size();
-            const double median =
-                n % 2 ? previous[n / 2] : 0.5 * (previous[n / 2 - 1] + previous[n / 2]);
+            const double before = median(previous);
             const double value = points[i]["value"];
-            const double change = higherIsBetter(metric) ? median - value : value - median;
-            regression = change > 0.10 * std::abs(median) &&
+            const double change = higherIsBetter(metric) ? before - value : value - before;
+            regression = change > 0.10 * std::abs(before) &&
                          (metric.find("flip") == std::string::npos || change > 0.005);
         }
         points[i]["regression"] = regression;
@@ -217,17 +215,13 @@ json readHistory(const fs::path& path) {
     std::map<std::pair<std::string, std::string>, json> series;
     for (auto& [keyPair, byRun] : values) {
         json points = json::array();
-        for (auto& [order, samples] : byRun) {
-            std::sort(samples.begin(), samples.end());
-            const std::size_t n = samples.size();
-            const double median =
-                n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+        for (const auto& [order, samples] : byRun) {
             const json& runInfo = commits[order];
             points.push_back({{"commit", runInfo["commit"]},
                               {"date", runInfo["date"]},
                               {"order", order},
-                              {"value", median},
-                              {"samples", n}});
+                              {"value", median(samples)},
+                              {"samples", samples.size()}});
         }
         series[keyPair] = {
             {"config", keyPair.first}, {"metric", keyPair.second}, {"points", points}};
