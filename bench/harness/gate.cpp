@@ -39,11 +39,34 @@ int GateReport::count(Verdict verdict) const {
                       [&](const Comparison& c) { return c.verdict == verdict; }));
 }
 
+namespace {
+
+// Regression outranks changed, changed unknown, unknown pass: what to look at first.
+Verdict moreSevere(Verdict a, Verdict b) {
+    const auto rank = [](Verdict v) {
+        return v == Verdict::Regression ? 3
+               : v == Verdict::Changed  ? 2
+               : v == Verdict::Unknown  ? 1
+                                        : 0;
+    };
+    return rank(b) > rank(a) ? b : a;
+}
+
+} // namespace
+
 Verdict GateReport::overall() const {
-    for (const Verdict verdict : {Verdict::Regression, Verdict::Changed, Verdict::Unknown})
-        if (count(verdict) > 0)
-            return verdict;
-    return Verdict::Pass;
+    Verdict verdict = Verdict::Pass;
+    for (const Comparison& c : comparisons)
+        verdict = moreSevere(verdict, c.verdict);
+    return verdict;
+}
+
+Verdict GateReport::verdictOf(const std::string& config) const {
+    std::optional<Verdict> verdict;
+    for (const Comparison& c : comparisons)
+        if (c.config == config)
+            verdict = moreSevere(verdict.value_or(Verdict::Pass), c.verdict);
+    return verdict.value_or(Verdict::Unknown);
 }
 
 std::map<std::string, double> GateReport::detectableByPass() const {
@@ -127,7 +150,8 @@ Comparison compareTiming(const std::vector<double>& base, const std::vector<doub
         c.note = "slower beyond the threshold";
     } else if (significant && c.ratio < 1.0) {
         c.verdict = Verdict::Pass;
-        c.note = "faster";
+        c.improved = c.ratio < 1.0 / limit && c.high < 1.0;
+        c.note = c.improved ? "faster beyond the threshold" : "faster";
     } else if ((significant || c.high <= limit) && couldDetect) {
         c.verdict = Verdict::Pass;
         c.note = significant ? "slower, within the threshold" : "no significant change";
@@ -174,6 +198,7 @@ Comparison compareCount(const std::vector<double>& base, const std::vector<doubl
         c.verdict = Verdict::Unknown;
         c.note = "count varies between repetitions";
     } else {
+        c.improved = c.ratio < 1.0 - c.threshold && noise < c.threshold / 2.0;
         c.note = c.ratio < 1.0 ? "count fell" : "within the threshold";
     }
     return c;
@@ -234,9 +259,12 @@ void compareQuality(const ConfigSamples& base, const ConfigSamples& head,
         const double noiseFloor = floor.is_object() && floor.value(metric, json()).is_number()
                                       ? floor[metric].get<double>()
                                       : 0.0;
-        c.verdict = worse > std::max(c.threshold, noiseFloor) ? Verdict::Regression : Verdict::Pass;
+        const double beyond = std::max(c.threshold, noiseFloor);
+        c.verdict = worse > beyond ? Verdict::Regression : Verdict::Pass;
+        c.improved = -worse > beyond;
         c.note = c.verdict == Verdict::Regression ? "worse than the tolerance"
-                 : worse > c.threshold
+                 : c.improved                     ? "better than the tolerance"
+                 : std::abs(worse) > c.threshold
                      ? "within the reference's noise floor (" + std::to_string(noiseFloor) + ")"
                      : "within the tolerance";
         out.push_back(c);

@@ -97,6 +97,9 @@ struct Comparison {
     double detectable = std::numeric_limits<double>::quiet_NaN();
     int baseSamples = 0, headSamples = 0;
     bool paired = false; // time: compared as pairs
+    // Passed and moved the other way beyond the same threshold: faster, a count that fell, a
+    // metric better than its tolerance (the report's "improvement").
+    bool improved = false;
     std::string note;
 };
 
@@ -110,6 +113,8 @@ struct GateReport {
     std::vector<Comparison> comparisons;
     int count(Verdict verdict) const;
     Verdict overall() const; // regression, else changed, else unknown (if any), else pass
+    // overall() of one configuration's comparisons; unknown when it has none.
+    Verdict verdictOf(const std::string& config) const;
     // Per pass (and "frame"): the largest slowdown any configuration's comparison of it could
     // not rule out, i.e. "this run could detect slowdowns of X or more".
     std::map<std::string, double> detectableByPass() const;

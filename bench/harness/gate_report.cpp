@@ -1,5 +1,7 @@
 #include "harness/gate_report.hpp"
 
+#include "core/error.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -114,6 +116,14 @@ std::string gateTable(const GateReport& report, bool onlyInteresting) {
     return out.str();
 }
 
+std::string describe(const Comparison& c) {
+    std::string text = c.kind + ":" + c.metric;
+    for (const std::string& part : {change(c), values(c)})
+        if (!part.empty())
+            text += " " + part;
+    return c.note.empty() ? text : text + ": " + c.note;
+}
+
 json gateJson(const GateReport& report) {
     json comparisons = json::array();
     const auto number = [](double v) { return std::isfinite(v) ? json(v) : json(); };
@@ -122,6 +132,7 @@ json gateJson(const GateReport& report) {
                                {"kind", c.kind},
                                {"metric", c.metric},
                                {"verdict", toString(c.verdict)},
+                               {"improved", c.improved},
                                {"base", number(c.base)},
                                {"head", number(c.head)},
                                {"ratio", number(c.ratio)},
@@ -150,6 +161,59 @@ json gateJson(const GateReport& report) {
              {{"compared", report.timingsCompared},
               {"note", report.timingsCompared ? json() : json(report.timingsNote)}}},
             {"comparisons", comparisons}};
+}
+
+GateReport loadGateJson(const std::filesystem::path& file) {
+    const json data = readJsonFile(file);
+    if (!data.is_object() || data.value("format", "") != "glint-gate-1")
+        throw InputError(file.string() + ": format is not glint-gate-1");
+    // gateJson writes null for a number that is not finite.
+    const auto number = [](const json& v) { return v.is_number() ? v.get<double>() : NAN; };
+    const auto verdictNamed = [&](const std::string& name) {
+        for (const Verdict v :
+             {Verdict::Pass, Verdict::Regression, Verdict::Unknown, Verdict::Changed})
+            if (name == toString(v))
+                return v;
+        throw InputError(file.string() + ": unknown verdict '" + name + "'");
+    };
+    GateReport report;
+    try {
+        report.baseName = data.at("base").value("name", "");
+        report.headName = data.at("head").value("name", "");
+        report.baseProvenance =
+            provenanceFromJson(data["base"].value("provenance", json::object()));
+        report.headProvenance =
+            provenanceFromJson(data["head"].value("provenance", json::object()));
+        const json timings = data.value("timings", json::object());
+        report.timingsCompared = timings.value("compared", true);
+        const json note = timings.value("note", json());
+        report.timingsNote = note.is_string() ? note.get<std::string>() : std::string();
+        for (const json& row : data.at("comparisons")) {
+            Comparison c{.config = row.at("config").get<std::string>(),
+                         .kind = row.at("kind").get<std::string>(),
+                         .metric = row.at("metric").get<std::string>(),
+                         .verdict = verdictNamed(row.at("verdict").get<std::string>())};
+            c.improved = row.value("improved", false);
+            c.base = number(row.value("base", json()));
+            c.head = number(row.value("head", json()));
+            c.ratio = number(row.value("ratio", json()));
+            const json interval = row.value("interval", json::array({nullptr, nullptr}));
+            c.low = number(interval.at(0));
+            c.high = number(interval.at(1));
+            c.pValue = number(row.value("p_value", json()));
+            c.paired = row.value("paired", false);
+            c.threshold = number(row.value("threshold", json()));
+            const json detectable = row.value("detectable_slowdown", json());
+            c.detectable = detectable == "unreachable" ? INFINITY : number(detectable);
+            c.baseSamples = row.value("base_samples", 0);
+            c.headSamples = row.value("head_samples", 0);
+            c.note = row.value("note", "");
+            report.comparisons.push_back(std::move(c));
+        }
+    } catch (const json::exception& e) {
+        throw InputError(file.string() + ": malformed gate report: " + e.what());
+    }
+    return report;
 }
 
 std::string gateJUnit(const GateReport& report) {

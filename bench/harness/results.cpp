@@ -118,7 +118,10 @@ json readJsonFile(const fs::path& path) {
     try {
         return json::parse(in);
     } catch (const json::parse_error& e) {
-        throw InputError(path.string() + ": not valid JSON: " + e.what());
+        // Errors are one line (the CLI's contract); the parser may quote a newline it read.
+        std::string what = e.what();
+        std::replace(what.begin(), what.end(), '\n', ' ');
+        throw InputError(path.string() + ": not valid JSON: " + what);
     }
 }
 
@@ -146,6 +149,54 @@ ConfigResult configResultFromJson(const json& j) {
     return r;
 }
 
+namespace {
+
+[[noreturn]] void bad(const fs::path& file, const std::string& problem) {
+    throw InputError(file.string() + ": " + problem);
+}
+
+bool isNumberArray(const json& value) {
+    return value.is_array() && !value.empty() &&
+           std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_number(); });
+}
+
+// What every reader relies on, checked once with the file and field named; a failed
+// configuration keeps whatever it has (readers show it as failed with its error).
+void validateResult(const fs::path& file, const json& r, const std::string& folderName) {
+    if (!r.is_object())
+        bad(file, "not a JSON object");
+    if (!r.contains("id") || !r["id"].is_string())
+        bad(file, "missing string field 'id'");
+    if (r["id"].get<std::string>() != folderName)
+        bad(file, "id '" + r["id"].get<std::string>() + "' differs from its folder name '" +
+                      folderName + "'");
+    for (const char* key : {"scene", "mode"})
+        if (r.contains(key) && !r[key].is_string() && !r[key].is_null())
+            bad(file, std::string("field '") + key + "' is not a string");
+    if (r.contains("status") && r["status"] != "ok")
+        return;
+    for (const char* key : {"width", "height"})
+        if (!r.contains(key) || !r[key].is_number_integer() || r[key].get<long long>() <= 0)
+            bad(file, std::string("missing or invalid '") + key + "'");
+    if (!r.contains("timing") || !r["timing"].is_object())
+        bad(file, "missing object 'timing'");
+    const json& timing = r["timing"];
+    if (!timing.contains("frame_ms") || !isNumberArray(timing["frame_ms"]))
+        bad(file, "'timing.frame_ms' is not a non-empty array of numbers");
+    if (timing.contains("passes")) {
+        if (!timing["passes"].is_array())
+            bad(file, "'timing.passes' is not an array");
+        for (const json& pass : timing["passes"])
+            if (!pass.is_object() || !pass.contains("name") || !pass["name"].is_string() ||
+                !pass.contains("ms") || !isNumberArray(pass["ms"]))
+                bad(file, "an entry of 'timing.passes' lacks a string 'name' or numbers 'ms'");
+    }
+    if (r.contains("metrics") && !r["metrics"].is_null() && !r["metrics"].is_object())
+        bad(file, "'metrics' is neither an object nor null");
+}
+
+} // namespace
+
 bool isResultsFolder(const fs::path& directory) {
     return fs::is_regular_file(directory / "run.json");
 }
@@ -155,29 +206,45 @@ fs::path configDirectory(const fs::path& results, const std::string& id) {
 }
 
 ResultsFolder loadResults(const fs::path& directory) {
+    if (!fs::is_directory(directory))
+        bad(directory, "results folder does not exist");
+    const fs::path runFile = directory / "run.json";
     if (!isResultsFolder(directory))
-        throw InputError(directory.string() + ": not a results folder (no run.json)");
+        bad(runFile, "missing: not a results folder");
     ResultsFolder folder;
     folder.path = directory;
-    folder.run = readJsonFile(directory / "run.json");
-    if (folder.run.value("format", "") != kResultsFormat)
-        throw InputError((directory / "run.json").string() + ": format is not " + kResultsFormat);
+    folder.run = readJsonFile(runFile);
+    if (!folder.run.is_object() || folder.run.value("format", "") != kResultsFormat)
+        bad(runFile, std::string("format is not ") + kResultsFormat);
+    if (folder.run.contains("provenance") && !folder.run["provenance"].is_object())
+        bad(runFile, "'provenance' is not an object");
+    if (folder.run.contains("spec") && !folder.run["spec"].is_object())
+        bad(runFile, "'spec' is not an object");
     folder.provenance = provenanceFromJson(folder.run.value("provenance", json::object()));
     folder.specName = folder.run.contains("spec") ? folder.run["spec"].value("name", "") : "";
     const fs::path configs = directory / "configs";
     if (!fs::is_directory(configs))
         return folder;
     for (const auto& entry : fs::directory_iterator(configs)) {
+        if (!entry.is_directory())
+            continue;
+        const std::string name = entry.path().filename().string();
         const fs::path file = entry.path() / "result.json";
-        if (!entry.is_directory() || !fs::is_regular_file(file))
-            continue; // unfinished: no result.json yet
+        if (!fs::is_regular_file(file)) {
+            folder.unfinished.push_back(name); // started, no result.json yet
+            continue;
+        }
+        const json data = readJsonFile(file);
+        validateResult(file, data, name);
         try {
-            ConfigResult result = configResultFromJson(readJsonFile(file));
+            ConfigResult result = configResultFromJson(data);
             folder.configs.emplace(result.id, std::move(result));
         } catch (const json::exception& e) {
             throw InputError(file.string() + ": malformed result: " + e.what());
         }
     }
+    // The file system lists folders in no particular order.
+    std::sort(folder.unfinished.begin(), folder.unfinished.end());
     return folder;
 }
 

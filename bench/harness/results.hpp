@@ -83,9 +83,12 @@ struct ResultsFolder {
     Provenance provenance;
     std::string specName;
     std::map<std::string, ConfigResult> configs; // finished configurations by id
+    std::vector<std::string> unfinished;         // configuration folders without result.json
 };
 
-// Throws InputError naming the file when run.json or a result.json is missing or malformed.
+// Throws InputError naming the file when run.json or a result.json is missing or malformed: a
+// result's id must be its folder's name, and a configuration that did not fail needs its size and
+// a non-empty frame_ms.
 ResultsFolder loadResults(const std::filesystem::path& directory);
 bool isResultsFolder(const std::filesystem::path& directory);
 

@@ -18,12 +18,16 @@ void registerReportCommand(CLI::App& app) {
     };
     auto args = std::make_shared<Arguments>();
     CLI::App* command = app.add_subcommand(
-        "report", "Static HTML report of a results folder, against a base, with history");
+        "report", "Static HTML report of a results folder, against a base (the gate's "
+                  "verdicts: its gate.json, else the gate run here), with history");
     command->add_option("--results", args->results, "head results folder (glint sweep --out)")
         ->required();
     auto* base = command->add_option("--base-results", args->baseResults,
                                      "base results folder to compare against");
-    command->add_option("--baseline", args->baseline, "baseline folder to compare against")
+    command
+        ->add_option("--baseline", args->baseline,
+                     "base as the gate's --baseline: a baseline file, a baselines root or a "
+                     "results folder")
         ->excludes(base);
     command->add_option("--db", args->db, "SQLite history (glint record)");
     command->add_option("--out", args->out, "report folder to write (replaced)")->required();

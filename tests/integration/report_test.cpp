@@ -1,6 +1,6 @@
 // `glint report` end to end on synthetic results folders (no GPU needed): the report folder's
-// files, its data (verdicts, Pareto frontier, history), and bad input (exit 2, one line naming
-// the file, nothing written). The browser half is tests/browser/report_browser_test.js.
+// files, its data (the gate's verdicts, Pareto frontier, history), and bad input (exit 2, one
+// line naming the file, nothing written). The browser half is tests/browser/report_browser_test.js.
 
 #include "glint_process.hpp"
 #include "image/image.hpp"
@@ -55,6 +55,15 @@ void writeRun(const fs::path& dir, const std::string& commit) {
                    {"spec_path", "scenes/sweeps/test.json"},
                    {"shard", "1/1"}}
                   .dump());
+}
+
+// `count` frame times from `first` in steps of 0.1%: quiet enough that the gate can tell a
+// change of a few percent.
+std::vector<double> times(double first, int count = 6) {
+    std::vector<double> ms;
+    for (int i = 0; i < count; ++i)
+        ms.push_back(first * (1.0 + 0.001 * i));
+    return ms;
 }
 
 // One finished configuration: result.json plus image.exr, preview.png, flip.png, trace.json.
@@ -112,6 +121,15 @@ const json& config(const json& data, const std::string& id) {
     throw std::runtime_error("no configuration " + id);
 }
 
+// The gate's comparison of one configuration's kind and metric, as the report carries it.
+json check(const json& data, const std::string& id, const std::string& kind,
+           const std::string& metric) {
+    for (const json& c : data["gate"]["comparisons"])
+        if (c["config"] == id && c["kind"] == kind && c["metric"] == metric)
+            return c;
+    return nullptr;
+}
+
 } // namespace
 
 TEST(Pareto, KeepsOnlyUndominatedPoints) {
@@ -126,13 +144,11 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     const fs::path dir = scratch();
     writeRun(dir / "head", "headcommit");
     writeRun(dir / "base", "basecommit");
-    // Slower beyond the ratio with separated repetitions: a regression.
-    writeConfig(dir / "head", "cornell-pathtrace-16x8-a", "pathtrace", {20.0, 22.0, 24.0}, 0.35,
-                1.0f);
-    writeConfig(dir / "base", "cornell-pathtrace-16x8-a", "pathtrace", {10.0, 11.0, 12.0}, 0.35,
-                1.1f);
-    // Same times, overlapping: unchanged; cheapest and best of all: on the frontier (a is
-    // dominated).
+    // Twice as slow over six repetitions a side: the gate's regression.
+    writeConfig(dir / "head", "cornell-pathtrace-16x8-a", "pathtrace", times(20.0), 0.35, 1.0f);
+    writeConfig(dir / "base", "cornell-pathtrace-16x8-a", "pathtrace", times(10.0), 0.35, 1.1f);
+    // Two repetitions a side: too few for the gate to tell, unknown; cheapest and best of all:
+    // on the frontier (a is dominated).
     writeConfig(dir / "head", "cornell-hybrid-16x8-b", "hybrid", {5.0, 6.0}, 0.3, 1.0f);
     writeConfig(dir / "base", "cornell-hybrid-16x8-b", "hybrid", {5.5, 6.5}, 0.3, 1.0f);
     // Dominated by b (slower and worse), and only in head: new.
@@ -170,17 +186,19 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
     EXPECT_EQ(data["head"]["provenance"]["commit"], "headcommit");
     EXPECT_EQ(data["base"]["provenance"]["commit"], "basecommit");
     EXPECT_EQ(data["head"]["unfinished"], json::array({"cornell-hybrid-16x8-d"}));
+    // No gate.json in head: the report ran the gate itself.
+    EXPECT_EQ(data["gate_source"]["from"], "glint report");
+    EXPECT_EQ(data["gate"]["format"], "glint-gate-1");
     const json& a = config(data, "cornell-pathtrace-16x8-a");
     EXPECT_EQ(a["comparison"]["verdict"], "regression");
-    EXPECT_NEAR(a["comparison"]["frame"]["ratio"].get<double>(), 2.0, 1e-9);
+    EXPECT_NEAR(check(data, a["id"], "time", "frame")["ratio"].get<double>(), 2.0, 1e-9);
     EXPECT_FALSE(a["head_vs_base"]["identical"].get<bool>());
     // The reference's noise floor beside the scores, and which scores lie within it.
     EXPECT_EQ(a["head"]["noise_floor"]["flip"], 0.05);
     EXPECT_EQ(a["head"]["within_noise_floor"], json::array({"relmse"}));
     EXPECT_FALSE(a["head"]["metrics"].contains("noise_floor")) << "metrics stay numbers";
-    EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["verdict"], "unchanged");
-    EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["frame"]["change"],
-              "too few repetitions");
+    EXPECT_EQ(config(data, "cornell-hybrid-16x8-b")["comparison"]["verdict"], "unknown");
+    EXPECT_EQ(check(data, "cornell-hybrid-16x8-b", "time", "frame")["note"], "too few samples");
     EXPECT_TRUE(config(data, "cornell-hybrid-16x8-b")["head_vs_base"]["identical"].get<bool>());
     EXPECT_EQ(config(data, "cornell-hybrid-16x8-c")["comparison"]["verdict"], "new");
     const json& e = config(data, "cornell-hybrid-16x8-e");
@@ -205,9 +223,8 @@ TEST(Report, WritesASelfContainedFolderWithVerdicts) {
 TEST(Report, ComparesAgainstABaselineFile) {
     const fs::path dir = scratch();
     writeRun(dir / "head", "c2");
-    writeConfig(dir / "head", "cornell-hybrid-16x8-b", "hybrid", {5.0, 5.2, 5.1}, 0.3, 1.0f);
-    const json summary = {
-        {"median", 2.0}, {"min", 1.9}, {"max", 2.1}, {"samples", {1.9, 2.0, 2.1}}};
+    writeConfig(dir / "head", "cornell-hybrid-16x8-b", "hybrid", times(5.0), 0.3, 1.0f);
+    const json summary = {{"median", 2.005}, {"min", 2.0}, {"max", 2.01}, {"samples", times(2.0)}};
     const json baseline = {{"format", "glint-baseline-1"},
                            {"spec", "test"},
                            {"device_class", "cpu"},
@@ -229,7 +246,7 @@ TEST(Report, ComparesAgainstABaselineFile) {
     EXPECT_EQ(data["base_kind"], "baseline");
     EXPECT_EQ(data["base"]["provenance"]["commit"], "c1");
     const json& b = config(data, "cornell-hybrid-16x8-b");
-    EXPECT_EQ(b["comparison"]["verdict"], "regression"); // 5.1 ms against 2.0 ms
+    EXPECT_EQ(b["comparison"]["verdict"], "regression"); // 5 ms against 2 ms
     EXPECT_TRUE(b["base"]["images"]["preview"].is_null());
     writeText(dir / "bad.json", R"({"format":"glint-baseline-1","configs":{"x":{"frame_ms":{}}}})");
     const Result bad = runGlint("report --results " + (dir / "head").string() + " --baseline " +
@@ -237,6 +254,111 @@ TEST(Report, ComparesAgainstABaselineFile) {
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("bad.json"), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(dir / "o"));
+    fs::remove_all(dir);
+}
+
+// The gate's verdict on one configuration of gate.json in the report's words: its most severe
+// comparison; a pass with an improved comparison is an improvement.
+std::string gateVerdict(const json& gate, const std::string& id) {
+    std::string verdict = "unchanged";
+    const auto rank = [](const std::string& v) {
+        return v == "regression" ? 3 : v == "changed" ? 2 : v == "unknown" ? 1 : 0;
+    };
+    for (const json& c : gate["comparisons"]) {
+        if (c["config"] != id)
+            continue;
+        const std::string v = c["verdict"] == "pass"
+                                  ? (c["improved"].get<bool>() ? "improvement" : "unchanged")
+                                  : c["verdict"].get<std::string>();
+        if (rank(v) > rank(verdict) || (v == "improvement" && verdict == "unchanged"))
+            verdict = v;
+    }
+    return verdict;
+}
+
+// The report's verdicts are the gate's: what `glint gate` calls a regression (a slowdown, a
+// bias) is one in the report, and a change within the gate's thresholds is none, whether the
+// report reads the gate's gate.json or runs the gate itself.
+TEST(Report, VerdictsAreTheGates) {
+    const fs::path dir = scratch();
+    writeRun(dir / "head", "headcommit");
+    writeRun(dir / "base", "basecommit");
+    const std::map<std::string, std::pair<double, double>> changes = {
+        // id: {head time factor, head FLIP} against 10 ms and FLIP 0.35 in base
+        {"slower", {1.3, 0.35}},       // 30% slower: a regression
+        {"slightly", {1.02, 0.35}},    // 2% slower: under the gate's 5%
+        {"faster", {0.7, 0.35}},       // 30% faster: an improvement
+        {"biased", {1.0, 0.45}},       // FLIP +0.1: beyond the tolerance and the noise floor
+        {"slightbias", {1.0, 0.352}}}; // FLIP +0.002: within the tolerance
+    for (const auto& [id, change] : changes) {
+        writeConfig(dir / "base", id, "hybrid", times(10.0), 0.35, 1.0f);
+        std::vector<double> head = times(10.0);
+        for (double& ms : head)
+            ms *= change.first;
+        writeConfig(dir / "head", id, "hybrid", head, change.second, 1.0f);
+    }
+    const Result gated =
+        runGlint("gate --baseline " + (dir / "base").string() + " --results " +
+                 (dir / "head").string() + " --json " + (dir / "gate.json").string());
+    ASSERT_EQ(gated.exitCode, 1) << gated.out << gated.err; // the regressions
+    const json gate = json::parse(readAll(dir / "gate.json"));
+    const auto report = [&] {
+        const fs::path out = dir / "report";
+        const Result r =
+            runGlint("report --results " + (dir / "head").string() + " --base-results " +
+                     (dir / "base").string() + " --out " + out.string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return readData(out);
+    };
+    const std::map<std::string, std::string> expected = {{"slower", "regression"},
+                                                         {"slightly", "unchanged"},
+                                                         {"faster", "improvement"},
+                                                         {"biased", "regression"},
+                                                         {"slightbias", "unchanged"}};
+    const auto expectTheGates = [&](const json& data, const json& from) {
+        for (const auto& [id, verdict] : expected) {
+            EXPECT_EQ(gateVerdict(from, id), verdict) << id;
+            EXPECT_EQ(config(data, id)["comparison"]["verdict"], gateVerdict(from, id)) << id;
+        }
+    };
+    // Without gate.json the report runs the gate as `glint gate` does.
+    const json ran = report();
+    EXPECT_EQ(ran["gate_source"]["from"], "glint report");
+    expectTheGates(ran, gate);
+    EXPECT_EQ(ran["gate"]["comparisons"], gate["comparisons"]);
+    const json reasons = config(ran, "slower")["comparison"]["reasons"];
+    ASSERT_FALSE(reasons.empty());
+    EXPECT_NE(reasons[0].get<std::string>().find("slower beyond the threshold"), std::string::npos)
+        << reasons;
+
+    // With the gate's gate.json in head, its verdicts are the report's, as the gate wrote them
+    // (a stricter gate's regression stays one).
+    json stricter = gate;
+    for (json& c : stricter["comparisons"])
+        if (c["config"] == "slightly" && c["metric"] == "frame")
+            c["verdict"] = "regression";
+    writeText(dir / "head" / "gate.json", stricter.dump());
+    const json read = report();
+    EXPECT_EQ(read["gate_source"]["from"], "gate.json");
+    EXPECT_EQ(config(read, "slightly")["comparison"]["verdict"], "regression");
+    EXPECT_EQ(config(read, "faster")["comparison"]["verdict"], "improvement");
+
+    // A gate.json of other runs is not this comparison's: the report runs the gate again.
+    stricter["base"]["provenance"]["commit"] = "othercommit";
+    writeText(dir / "head" / "gate.json", stricter.dump());
+    const json other = report();
+    EXPECT_EQ(other["gate_source"]["from"], "glint report");
+    EXPECT_NE(other["gate_source"]["note"].get<std::string>().find("othercommit"),
+              std::string::npos);
+    expectTheGates(other, gate);
+
+    // A broken gate.json is bad input like any other.
+    writeText(dir / "head" / "gate.json", "{");
+    const Result bad = runGlint("report --results " + (dir / "head").string() + " --base-results " +
+                                (dir / "base").string() + " --out " + (dir / "o").string());
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_EQ(lines(bad.err), 1) << bad.err;
+    EXPECT_NE(bad.err.find("gate.json"), std::string::npos) << bad.err;
     fs::remove_all(dir);
 }
 

@@ -26,7 +26,7 @@ add_custom_command(
   COMMENT "Embedding report assets"
   VERBATIM)
 
-add_library(glint_report STATIC report.cpp results.cpp history.cpp pareto.cpp "${embedded}")
+add_library(glint_report STATIC report.cpp history.cpp pareto.cpp "${embedded}")
 target_include_directories(glint_report PUBLIC "${PROJECT_SOURCE_DIR}/bench/harness")
 target_link_libraries(glint_report PUBLIC glint_image nlohmann_json::nlohmann_json
                       PRIVATE glint_harness SQLite::SQLite3 glint_warnings)

@@ -1,20 +1,22 @@
 #include "report/report.hpp"
 
 #include "core/error.hpp"
+#include "core/quantile.hpp"
+#include "harness/baseline.hpp"
+#include "harness/gate_report.hpp"
 #include "image/colormap.hpp"
 #include "image/compare.hpp"
 #include "image/image_io.hpp"
 #include "report/assets.hpp"
 #include "report/history.hpp"
 #include "report/pareto.hpp"
-#include "report/results.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
 #include <map>
-#include <set>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -23,19 +25,30 @@ using nlohmann::json;
 namespace glint::report {
 namespace {
 
-// The report's own head-versus-base comparison (used when no gate.json exists, and shown beside
-// it when one does). A time change counts only when the medians differ by the ratio AND the
-// repetitions' ranges do not overlap; quality changes count beyond an absolute and relative step.
-constexpr double kTimeRatio = 1.10;
-constexpr double kFlipAbsolute = 0.005;
-constexpr double kFlipRelative = 0.05;
-constexpr double kRelMseRelative = 0.10;
-// Head's image against base's: a mean HDR-FLIP above this is a changed image (the gate's
-// default), news even when the image moved toward the reference.
-constexpr double kChangeFlip = 1e-3;
-// Fewer repetitions than this on either side give no time verdict: two samples per side
-// separate by chance too often on a shared machine.
-constexpr int kMinRepetitions = 3;
+using harness::Comparison;
+using harness::ConfigSamples;
+using harness::Verdict;
+
+// One side of the comparison in the harness's model: the gate's samples (of a results folder or
+// a baseline) and, when it is one, the results folder with what only it has (errors, previews,
+// traces).
+struct Side {
+    harness::SampleSet samples;
+    std::optional<harness::ResultsFolder> results;
+};
+
+// A results folder, or with `head` given whatever the gate's --baseline takes: a results
+// folder, a baseline file or a baselines root.
+Side loadSide(const fs::path& path, const harness::SampleSet* head) {
+    Side side;
+    if (head && !harness::isResultsFolder(path)) {
+        side.samples = harness::loadBase(path, *head);
+        return side;
+    }
+    side.results = harness::loadResults(path);
+    side.samples = harness::samplesFromResults(*side.results);
+    return side;
+}
 
 // Copies `source` into the report when it exists; returns its path relative to the report.
 json copyIfPresent(const fs::path& source, const fs::path& stage, const fs::path& relative) {
@@ -64,98 +77,107 @@ std::optional<fs::path> findReference(const json& result, const fs::path& result
     return std::nullopt;
 }
 
-bool failed(const ConfigResult& config) {
-    return config.result.contains("status") && config.result["status"] != "ok";
+// Median, min and max of samples (empty gives nulls), with the samples for the page's tooltips.
+json spread(const std::vector<double>& samples) {
+    if (samples.empty())
+        return {{"median", nullptr}, {"min", nullptr}, {"max", nullptr}, {"n", 0}};
+    const auto [low, high] = std::minmax_element(samples.begin(), samples.end());
+    return {{"median", median(samples)},
+            {"min", *low},
+            {"max", *high},
+            {"n", samples.size()},
+            {"samples", samples}};
 }
 
 // Numbers only: the report shows numeric metrics; anything else (objects, strings) stays out.
-json numericMetrics(const json& r) {
-    if (!r.contains("metrics") || !r["metrics"].is_object())
+json numericMetrics(const std::optional<json>& metrics) {
+    if (!metrics || !metrics->is_object())
         return nullptr;
     json m = json::object();
-    for (const auto& [key, value] : r["metrics"].items())
+    for (const auto& [key, value] : metrics->items())
         if (value.is_number())
             m[key] = value;
     return m;
 }
 
-json side(const ConfigResult& config, const std::string& name, const fs::path& stage) {
-    const json& r = config.result;
-    const std::string id = r["id"];
-    const fs::path img = fs::path("img") / id;
+// One configuration of one side: the gate's numbers of it and, where the side is a results
+// folder, what only a results folder has, with its files copied into the report.
+json side(const ConfigSamples& samples, const harness::ResultsFolder* folder,
+          const std::string& name, const fs::path& stage) {
+    const harness::ConfigResult* result = folder ? &folder->configs.at(samples.id) : nullptr;
+    const json r = result ? result->json : json::object();
     json s;
-    const json timing =
-        r.contains("timing") && r["timing"].is_object() ? r["timing"] : json::object();
-    const auto samples = [](const json& v) {
-        std::vector<double> out;
-        if (v.is_array())
-            for (const json& x : v)
-                if (x.is_number())
-                    out.push_back(x.get<double>());
-        return out;
-    };
-    s["frame_ms"] = spread(samples(timing.value("frame_ms", json::array())));
+    s["frame_ms"] = spread(samples.frameMs);
     s["passes"] = json::array();
-    for (const json& pass : timing.value("passes", json::array()))
-        if (pass.is_object() && pass.contains("name") && pass.contains("ms"))
-            s["passes"].push_back({{"name", pass["name"]}, {"ms", spread(samples(pass["ms"]))}});
-    s["metrics"] = numericMetrics(r);
+    const auto addPass = [&](const std::string& pass, const std::vector<double>& ms) {
+        s["passes"].push_back({{"name", pass}, {"ms", spread(ms)}});
+    };
+    // In the frame's order where the results give it; a baseline holds its passes by name.
+    if (result)
+        for (const harness::PassSamples& pass : result->passes)
+            addPass(pass.name, pass.ms);
+    else
+        for (const auto& [pass, ms] : samples.passMs)
+            addPass(pass, ms);
+    s["metrics"] = numericMetrics(samples.metrics);
     // The reference's noise floor and the scores within it (harness/scoring.hpp).
-    const json metrics = r.value("metrics", json());
+    const json metrics = samples.metrics.value_or(json());
     s["noise_floor"] = metrics.is_object() ? metrics.value("noise_floor", json()) : json();
     s["within_noise_floor"] =
         metrics.is_object() ? metrics.value("within_noise_floor", json::array()) : json::array();
     s["status"] = r.value("status", "ok");
-    s["error"] = r.contains("error") ? r["error"] : json(nullptr);
+    s["image_hash"] = samples.imageHash.empty() ? json() : json(samples.imageHash);
     for (const char* key :
-         {"image_hash", "wall_s", "counts", "reference", "reference_info", "repetitions"})
-        s[key] = r.contains(key) ? r[key] : json(nullptr);
-    s["images"] = {
-        {"preview", copyIfPresent(config.dir / "preview.png", stage, img / (name + ".png"))},
-        {"flip", copyIfPresent(config.dir / "flip.png", stage, img / ("flip-" + name + ".png"))},
-        {"reference",
-         copyIfPresent(config.dir / "reference.png", stage, img / ("reference-" + name + ".png"))}};
-    s["trace"] = copyIfPresent(config.dir / "trace.json", stage,
-                               fs::path("traces") / id / (name + "-trace.json"));
+         {"error", "wall_s", "counts", "reference", "reference_info", "repetitions"})
+        s[key] = r.value(key, json());
+    const auto copy = [&](const char* file, const fs::path& relative) {
+        return folder ? copyIfPresent(harness::configDirectory(folder->path, samples.id) / file,
+                                      stage, relative)
+                      : json();
+    };
+    const fs::path img = fs::path("img") / samples.id;
+    s["images"] = {{"preview", copy("preview.png", img / (name + ".png"))},
+                   {"flip", copy("flip.png", img / ("flip-" + name + ".png"))},
+                   {"reference", copy("reference.png", img / ("reference-" + name + ".png"))}};
+    s["trace"] = copy("trace.json", fs::path("traces") / samples.id / (name + "-trace.json"));
     return s;
 }
 
-void addImageComparisons(json& entry, const ConfigResult& head, const ConfigResult* base,
-                         const fs::path& headDir, const fs::path& stage) {
-    const fs::path img = fs::path("img") / entry["id"].get<std::string>();
-    const fs::path headExr = head.dir / "image.exr";
+// Heat maps and numbers of head's image against the reference and against base's image, for
+// people to look at; whether the image changed is the gate's call.
+void addImageComparisons(json& entry, const harness::ResultsFolder& headFolder,
+                         const ConfigSamples& head, const ConfigSamples* base,
+                         const fs::path& stage) {
+    const fs::path img = fs::path("img") / head.id;
+    const fs::path headExr = harness::configDirectory(headFolder.path, head.id) / "image.exr";
     if (!fs::is_regular_file(headExr))
         return;
-    std::optional<image::Image> headImage;
-    const auto loadHead = [&]() -> const image::Image& {
-        if (!headImage)
-            headImage = image::readImage(headExr);
-        return *headImage;
-    };
+    const image::Image headImage = image::readImage(headExr);
     image::CompareOptions options;
     options.range = image::DynamicRange::Hdr;
     options.testName = headExr.string();
     // relMSE against the reference, when the reference EXR the result names can be found.
-    if (const auto referencePath = findReference(head.result, headDir)) {
+    if (const auto referencePath =
+            findReference(headFolder.configs.at(head.id).json, headFolder.path)) {
         const image::Image reference = image::readImage(*referencePath);
-        if (reference.width == loadHead().width && reference.height == loadHead().height) {
+        if (reference.width == headImage.width && reference.height == headImage.height) {
             options.referenceName = referencePath->string();
-            const image::Comparison c = image::compareImages(reference, loadHead(), options);
+            const image::Comparison c = image::compareImages(reference, headImage, options);
             const fs::path map = img / "relmse-head.png";
             image::writeDisplayPng(image::relMseHeatmap(c.relMseMap, c.flip.width, c.flip.height),
                                    stage / map);
             entry["images"]["relmse_head"] = map.generic_string();
         }
     }
-    if (base == nullptr || !fs::is_regular_file(base->dir / "image.exr"))
+    if (base == nullptr || base->image.empty())
         return;
-    const image::Image baseImage = image::readImage(base->dir / "image.exr");
-    if (baseImage.width != loadHead().width || baseImage.height != loadHead().height) {
+    const image::Image baseImage = image::readImage(base->image);
+    if (baseImage.width != headImage.width || baseImage.height != headImage.height) {
         entry["head_vs_base"] = {{"error", "head and base images differ in size"}};
         return;
     }
-    options.referenceName = (base->dir / "image.exr").string();
-    const image::Comparison c = image::compareImages(baseImage, loadHead(), options);
+    options.referenceName = base->image.string();
+    const image::Comparison c = image::compareImages(baseImage, headImage, options);
     const fs::path flipMap = img / "flip-head-vs-base.png";
     const fs::path relMap = img / "relmse-head-vs-base.png";
     fs::create_directories((stage / flipMap).parent_path());
@@ -168,115 +190,77 @@ void addImageComparisons(json& entry, const ConfigResult& head, const ConfigResu
     entry["head_vs_base"] = {{"flip", c.flip.mean},
                              {"relmse", c.relmse},
                              {"psnr", std::isfinite(c.psnr) ? json(c.psnr) : json(nullptr)},
-                             {"identical", baseImage.pixels == loadHead().pixels}};
+                             {"identical", baseImage.pixels == headImage.pixels}};
 }
 
-// Head against base: ratios of medians, metric deltas and a verdict with its reasons. Timings
-// of runs on different device classes (another CPU) are not compared.
-json compare(const json& head, const json& base, bool exact, bool timingsComparable) {
-    json c;
+struct GateVerdicts {
+    harness::GateReport report;
+    json source; // {"from": "gate.json" | "glint report", "note": why}
+};
+
+// The gate's verdicts on head against base: gate.json from the head folder when it compared
+// these two runs (with whatever options `glint gate` had), else the gate run here as
+// `glint gate --baseline BASE --results HEAD` runs it.
+GateVerdicts gateVerdicts(const Side& head, const Side& base) {
+    const fs::path file = head.results->path / "gate.json";
+    std::string note = "no gate.json in the results folder";
+    if (fs::is_regular_file(file)) {
+        harness::GateReport stored = harness::loadGateJson(file);
+        const std::vector<std::string> differences = [&] {
+            std::vector<std::string> all =
+                harness::provenanceDifferences(stored.baseProvenance, base.samples.provenance);
+            for (const std::string& d :
+                 harness::provenanceDifferences(stored.headProvenance, head.samples.provenance))
+                all.push_back("head " + d);
+            return all;
+        }();
+        if (differences.empty())
+            return {std::move(stored), {{"from", "gate.json"}, {"note", file.string()}}};
+        note = file.string() + " compared other runs (" + differences.front() + ")";
+    }
+    harness::GateOptions options;
+    const json metrics = head.results->run.value("metrics", json());
+    if (metrics.is_array() && !metrics.empty())
+        options.metrics = metrics.get<std::vector<std::string>>();
+    return {harness::runGate(base.samples, head.samples, options),
+            {{"from", "glint report"}, {"note", note}}};
+}
+
+// The gate's verdict on one configuration in the report's words: a pass is an improvement when
+// one of its comparisons improved beyond its threshold, else unchanged. The reasons are the
+// comparisons that did not simply pass.
+json verdictOf(const harness::GateReport& gate, const std::string& id) {
     json reasons = json::array();
-    bool worse = false;
-    bool better = false;
-    const auto timeChange = [&](const json& h, const json& b, const std::string& what, json& into) {
-        const double hm = h["median"], bm = b["median"];
-        const double ratio = bm > 0.0 ? hm / bm : NAN;
-        into["ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
-        const bool separated = h["min"].get<double>() > b["max"].get<double>() ||
-                               h["max"].get<double>() < b["min"].get<double>();
-        std::string change = "unchanged";
-        if (!timingsComparable)
-            change = "not compared";
-        else if (h["n"].get<int>() < kMinRepetitions || b["n"].get<int>() < kMinRepetitions)
-            change = "too few repetitions";
-        else if (std::isfinite(ratio) && separated && ratio >= kTimeRatio)
-            change = "slower";
-        else if (std::isfinite(ratio) && separated && ratio <= 1.0 / kTimeRatio)
-            change = "faster";
-        into["change"] = change;
-        if (change == "slower" || change == "faster") {
-            char text[160];
-            std::snprintf(text, sizeof text, "%s %s: x%.3f (%.3f -> %.3f ms)", what.c_str(),
-                          change.c_str(), ratio, bm, hm);
-            reasons.push_back(text);
-            (change == "slower" ? worse : better) = true;
-        }
-    };
-    json frame;
-    timeChange(head["frame_ms"], base["frame_ms"], "frame time", frame);
-    c["frame"] = frame;
-    c["passes"] = json::array();
-    for (const json& hp : head["passes"]) {
-        json pass = {{"name", hp["name"]}};
-        for (const json& bp : base["passes"])
-            if (bp["name"] == hp["name"])
-                timeChange(hp["ms"], bp["ms"], "pass " + hp["name"].get<std::string>(), pass);
-        c["passes"].push_back(pass);
+    bool improved = false;
+    for (const Comparison& c : gate.comparisons) {
+        if (c.config != id || (c.verdict == Verdict::Pass && !c.improved))
+            continue;
+        improved = improved || c.improved;
+        reasons.push_back(std::string(c.improved ? "improvement" : toString(c.verdict)) + ": " +
+                          harness::describe(c));
     }
-    json deltas = json::object();
-    if (head["metrics"].is_object() && base["metrics"].is_object())
-        for (const auto& [key, value] : head["metrics"].items())
-            if (value.is_number() && base["metrics"].contains(key) &&
-                base["metrics"][key].is_number())
-                deltas[key] = value.get<double>() - base["metrics"][key].get<double>();
-    c["metric_deltas"] = deltas;
-    const auto qualityChange = [&](const char* name, double step) {
-        if (!deltas.contains(name))
-            return;
-        const double delta = deltas[name];
-        char text[160];
-        if (delta > step || delta < -step) {
-            std::snprintf(text, sizeof text, "%s %s by %+.5f", name, delta > 0 ? "worse" : "better",
-                          delta);
-            reasons.push_back(text);
-            (delta > 0 ? worse : better) = true;
-        }
-    };
-    if (deltas.contains("flip"))
-        qualityChange(
-            "flip", std::max(kFlipAbsolute, kFlipRelative * base["metrics"]["flip"].get<double>()));
-    if (deltas.contains("relmse"))
-        qualityChange("relmse", kRelMseRelative * base["metrics"]["relmse"].get<double>());
-    for (const char* bad : {"nan", "inf"})
-        if (deltas.contains(bad) && deltas[bad].get<double>() > 0) {
-            reasons.push_back(std::string("more ") + bad + " pixels");
-            worse = true;
-        }
-    if (exact && head["image_hash"].is_string() && base["image_hash"].is_string() &&
-        head["image_hash"] != base["image_hash"]) {
-        reasons.push_back("image of an exact configuration changed");
-        worse = true;
-    }
-    c["verdict"] = worse ? "regression" : better ? "improvement" : "unchanged";
-    c["reasons"] = reasons;
-    return c;
+    const Verdict verdict = gate.verdictOf(id);
+    if (verdict == Verdict::Unknown && reasons.empty())
+        reasons.push_back("the gate has no comparison of it");
+    return {{"verdict", verdict != Verdict::Pass ? toString(verdict)
+                        : improved               ? "improvement"
+                                                 : "unchanged"},
+            {"reasons", reasons}};
 }
 
-// An image that differs from the base's beyond kChangeFlip makes an otherwise quiet
-// configuration "changed", listed with its head-vs-base heat maps.
-void markChangedImage(json& entry) {
-    if (!entry.contains("head_vs_base") || !entry["head_vs_base"].contains("flip"))
-        return;
-    const json& diff = entry["head_vs_base"];
-    const double flip = diff["flip"].is_number() ? diff["flip"].get<double>() : 0.0;
-    json& comparison = entry["comparison"];
-    if (diff.value("identical", false) || flip <= kChangeFlip ||
-        comparison["verdict"] == "regression")
-        return;
-    char text[120];
-    std::snprintf(text, sizeof text, "image changed: HDR-FLIP head vs base %.5f", flip);
-    comparison["verdict"] = "changed";
-    comparison["reasons"].push_back(text);
+const ConfigSamples* findConfig(const Side& side, const std::string& id) {
+    const auto found = side.samples.configs.find(id);
+    return found == side.samples.configs.end() ? nullptr : &found->second;
 }
 
-json runSummary(const ResultsFolder& folder) {
-    const json& run = folder.run;
-    return {{"path", fs::absolute(folder.dir).lexically_normal().string()},
-            {"provenance", run.value("provenance", json::object())},
-            {"spec_path", run.contains("spec_path") ? run["spec_path"] : json(nullptr)},
-            {"shard", run.contains("shard") ? run["shard"] : json(nullptr)},
-            {"configs", folder.configs.size()},
-            {"unfinished", folder.unfinished}};
+json runSummary(const Side& side) {
+    const json run = side.results ? side.results->run : json::object();
+    return {{"path", fs::absolute(side.samples.name).lexically_normal().string()},
+            {"provenance", harness::toJson(side.samples.provenance)},
+            {"spec_path", run.value("spec_path", json(side.samples.name))},
+            {"shard", run.value("shard", json())},
+            {"configs", side.samples.configs.size()},
+            {"unfinished", side.results ? side.results->unfinished : std::vector<std::string>{}}};
 }
 
 json qualityVsCost(const json& configs, const char* metricName) {
@@ -327,11 +311,13 @@ std::string nowUtc() {
 } // namespace
 
 json buildReportData(const ReportOptions& options, const fs::path& stage) {
-    const ResultsFolder head = loadResults(options.results);
-    std::optional<ResultsFolder> base;
+    const Side head = loadSide(options.results, nullptr);
+    std::optional<Side> base;
     if (options.base)
-        base = options.baseKind == "baseline" ? loadBaseline(*options.base, head)
-                                              : loadResults(*options.base);
+        base = loadSide(*options.base, options.baseKind == "baseline" ? &head.samples : nullptr);
+    std::optional<GateVerdicts> gate;
+    if (base)
+        gate = gateVerdicts(head, *base);
 
     json data;
     data["format"] = "glint-report-1";
@@ -339,66 +325,53 @@ json buildReportData(const ReportOptions& options, const fs::path& stage) {
     data["head"] = runSummary(head);
     data["base"] = base ? runSummary(*base) : json(nullptr);
     data["base_kind"] = base ? json(options.baseKind) : json(nullptr);
-    data["gate"] = head.gate ? *head.gate : json(nullptr);
-    // Timings compare only within a device class; counts and images across a driver's classes.
-    const auto deviceClass = [](const ResultsFolder& folder) {
-        return folder.run.value("provenance", json::object()).value("device_class", std::string());
-    };
-    const bool timingsComparable = !base || deviceClass(*base) == deviceClass(head);
-    data["timings"] = {{"compared", timingsComparable},
-                       {"note", timingsComparable
-                                    ? json(nullptr)
-                                    : json("timings not compared: the base ran on " +
-                                           deviceClass(*base) + ", this run on " +
-                                           deviceClass(head) + " (another CPU or thread count)")}};
-    data["thresholds"] = {
-        {"time_ratio", kTimeRatio},           {"min_repetitions", kMinRepetitions},
-        {"flip_absolute", kFlipAbsolute},     {"flip_relative", kFlipRelative},
-        {"relmse_relative", kRelMseRelative}, {"change_flip", kChangeFlip}};
+    data["gate"] = gate ? harness::gateJson(gate->report) : json(nullptr);
+    data["gate_source"] = gate ? gate->source : json(nullptr);
 
     std::vector<std::string> ids;
-    for (const auto& [id, config] : head.configs)
+    for (const auto& [id, config] : head.samples.configs)
         ids.push_back(id);
     if (base)
-        for (const auto& [id, config] : base->configs)
-            if (!head.configs.count(id))
+        for (const auto& [id, config] : base->samples.configs)
+            if (!head.samples.configs.count(id))
                 ids.push_back(id);
 
     json configs = json::array();
     for (const std::string& id : ids) {
-        const ConfigResult* h = head.configs.count(id) ? &head.configs.at(id) : nullptr;
-        const ConfigResult* b = base && base->configs.count(id) ? &base->configs.at(id) : nullptr;
-        const json& r = h ? h->result : b->result;
+        const ConfigSamples* h = findConfig(head, id);
+        const ConfigSamples* b = base ? findConfig(*base, id) : nullptr;
+        // Descriptive fields come from result.json, head's first; a baseline has none.
+        const harness::ResultsFolder* described = h               ? &*head.results
+                                                  : base->results ? &*base->results
+                                                                  : nullptr;
+        const json r = described ? described->configs.at(id).json : json::object();
         json entry;
         entry["id"] = id;
         for (const char* key : {"scene", "mode", "width", "height", "frames", "warmup",
                                 "repetitions", "overrides", "settings"})
-            entry[key] = r.contains(key) ? r[key] : json(nullptr);
-        const bool exact = r.value("exact", false);
-        entry["exact"] = exact;
+            entry[key] = r.value(key, json());
+        entry["exact"] = (h ? h : b)->exact;
         entry["images"] = json::object();
         if (h)
-            entry["head"] = side(*h, "head", stage);
+            entry["head"] = side(*h, &*head.results, "head", stage);
         if (b)
-            entry["base"] = side(*b, "base", stage);
-        const json& any = h ? entry["head"] : entry["base"];
-        entry["images"]["reference"] = any["images"]["reference"];
-        if (h && b)
-            entry["images"]["reference"] = entry["head"]["images"]["reference"].is_null()
-                                               ? entry["base"]["images"]["reference"]
-                                               : entry["head"]["images"]["reference"];
-        if (h && !failed(*h))
-            addImageComparisons(entry, *h, b && !failed(*b) ? b : nullptr, head.dir, stage);
-        if ((h && failed(*h)) || (b && failed(*b))) {
-            const json& broken = h && failed(*h) ? entry["head"] : entry["base"];
+            entry["base"] = side(*b, base->results ? &*base->results : nullptr, "base", stage);
+        const json headReference = h ? entry["head"]["images"]["reference"] : json();
+        entry["images"]["reference"] =
+            !headReference.is_null() || !b ? headReference : entry["base"]["images"]["reference"];
+        if (h && h->ok)
+            addImageComparisons(entry, *head.results, *h, b && b->ok ? b : nullptr, stage);
+        // A failed side is what the gate's "missing" comparisons are about (a regression when
+        // head failed, unknown when base did); its error is the reason.
+        if ((h && !h->ok) || (b && !b->ok)) {
+            const json& broken = h && !h->ok ? entry["head"] : entry["base"];
             entry["comparison"] = {
-                {"verdict", h && failed(*h) ? "failed" : "base failed"},
+                {"verdict", h && !h->ok ? "failed" : "base failed"},
                 {"reasons",
                  json::array({broken["error"].is_string() ? broken["error"] : json("failed")})}};
-        } else if (h && b) {
-            entry["comparison"] = compare(entry["head"], entry["base"], exact, timingsComparable);
-            markChangedImage(entry);
-        } else
+        } else if (h && b)
+            entry["comparison"] = verdictOf(gate->report, id);
+        else
             entry["comparison"] = {{"verdict", h ? (base ? "new" : "head only") : "removed"},
                                    {"reasons", json::array()}};
         configs.push_back(entry);

@@ -209,6 +209,7 @@ TEST(Gate, VerdictsPerPassFrameCountAndQuality) {
     (*head.configs["a"].metrics)["flip"] = 0.2;
     const GateReport report = runGate(base, head, GateOptions{});
     EXPECT_EQ(report.overall(), Verdict::Regression);
+    EXPECT_EQ(report.verdictOf("a"), Verdict::Regression);
     ASSERT_NE(find(report, "time", "frame"), nullptr);
     EXPECT_EQ(find(report, "time", "frame")->verdict, Verdict::Regression);
     EXPECT_EQ(find(report, "time", "pathtrace")->verdict, Verdict::Regression);
@@ -274,6 +275,53 @@ TEST(Gate, NanExactImagesAndMissingConfigurations) {
     EXPECT_TRUE(image);
     EXPECT_TRUE(missing);
     EXPECT_FALSE(quality);
+}
+
+// Base and head runs with one configuration per entry, head's times scaled by its factor.
+std::pair<SampleSet, SampleSet> scaledRuns(const std::map<std::string, double>& factors) {
+    std::pair<SampleSet, SampleSet> runs{sampleSet("base"), sampleSet("head")};
+    for (const auto& [id, factor] : factors) {
+        runs.first.configs[id] = config(id);
+        runs.second.configs[id] = config(id, factor);
+    }
+    return runs;
+}
+
+TEST(Gate, ImprovementsBeyondTheThresholdAreMarkedAndVerdictsRollUpPerConfiguration) {
+    // 1% faster: significant, but within the threshold; 30% faster, with fewer rays and a better
+    // FLIP: all beyond their thresholds.
+    auto [base, head] = scaledRuns({{"slightly", 0.99}, {"faster", 0.7}});
+    head.configs["faster"].counts["pathtrace/rays"] = {900.0, 900.0, 900.0};
+    (*head.configs["faster"].metrics)["flip"] = 0.05;
+    const GateReport report = runGate(base, head, GateOptions{});
+    for (const Comparison& c : report.comparisons) {
+        // relMSE, the values and the image did not change.
+        const bool moved =
+            c.config == "faster" && c.metric != "relmse" && c.kind != "values" && c.kind != "image";
+        EXPECT_EQ(c.improved, moved)
+            << c.config << " " << c.kind << ":" << c.metric << " " << c.note;
+    }
+    EXPECT_EQ(report.verdictOf("faster"), Verdict::Pass);
+    EXPECT_EQ(report.verdictOf("slightly"), Verdict::Pass);
+    EXPECT_EQ(report.verdictOf("absent"), Verdict::Unknown);
+}
+
+TEST(Gate, GateJsonReadsBackAsTheSameReport) {
+    auto [base, head] = scaledRuns({{"a", 1.3}, {"b", 0.7}});
+    head.configs["c"] = config("c"); // not in the base
+    const GateReport report = runGate(base, head, GateOptions{});
+    const std::filesystem::path file = testing::scratchDirectory() / "gate.json";
+    testing::writeJson(file, gateJson(report));
+    const GateReport read = loadGateJson(file);
+    EXPECT_EQ(gateJson(read), gateJson(report));
+    EXPECT_EQ(read.headProvenance.commit, report.headProvenance.commit);
+    ASSERT_EQ(read.comparisons.size(), report.comparisons.size());
+    for (std::size_t i = 0; i < read.comparisons.size(); ++i)
+        EXPECT_EQ(describe(read.comparisons[i]), describe(report.comparisons[i]));
+    testing::writeJson(file, {{"format", "glint-gate-1"}, {"comparisons", {{{"config", "a"}}}}});
+    EXPECT_THROW(loadGateJson(file), InputError);
+    testing::writeJson(file, {{"format", "something-else"}});
+    EXPECT_THROW(loadGateJson(file), InputError);
 }
 
 TEST(Gate, RefusesToCompareDifferentDrivers) {

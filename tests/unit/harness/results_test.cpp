@@ -20,7 +20,35 @@ TEST(ResultsFolder, UnfinishedConfigurationsAreNotResults) {
     const ResultsFolder folder = loadResults(dir);
     EXPECT_EQ(folder.configs.size(), 1u);
     EXPECT_TRUE(folder.configs.contains("a"));
+    EXPECT_EQ(folder.unfinished, std::vector<std::string>{"b"});
     EXPECT_THROW(loadResults(dir / "configs"), InputError);
+}
+
+// Every reader (gate, report, baselines, history) gets one message naming the file and field.
+TEST(ResultsFolder, MalformedResultsNameTheFileAndTheField) {
+    const fs::path dir = scratchDirectory() / "r";
+    const auto message = [&](const nlohmann::json& result) {
+        writeResults(dir, testProvenance(), {});
+        testing::writeJson(dir / "configs" / "x" / "result.json", result);
+        try {
+            loadResults(dir);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    const std::string file = (dir / "configs" / "x" / "result.json").string();
+    const nlohmann::json timing = {{"frame_ms", {1.0}}};
+    EXPECT_EQ(message({{"id", "y"}, {"width", 4}, {"height", 4}, {"timing", timing}}),
+              file + ": id 'y' differs from its folder name 'x'");
+    EXPECT_EQ(message({{"id", "x"}, {"width", 4}, {"height", 4}, {"timing", {{"frame_ms", "1"}}}}),
+              file + ": 'timing.frame_ms' is not a non-empty array of numbers");
+    EXPECT_EQ(message({{"id", "x"}, {"height", 4}, {"timing", timing}}),
+              file + ": missing or invalid 'width'");
+    EXPECT_EQ(message({{"id", "x"}, {"status", "failed"}, {"error", "exit 3"}}), "loaded");
+    fs::remove_all(dir / "configs");
+    fs::remove(dir / "run.json");
+    EXPECT_THROW(loadResults(dir), InputError);
 }
 
 TEST(Merge, JoinsShardsWithOneProvenance) {

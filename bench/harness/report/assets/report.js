@@ -78,14 +78,15 @@
     return el('table', {}, el('thead', {}, el('tr', {}, el('th', {}), sides.map(([n]) => el('th', { text: n })))), el('tbody', {}, rows));
   }
 
-  // gate.json's shape belongs to `glint gate`: its top-level values are listed, and every array of
-  // objects in it becomes a table.
+  // The gate's report (gate.json's shape, which belongs to `glint gate`): its top-level values are
+  // listed, and every array of objects in it becomes a table.
   function gateView(gate) {
-    const box = el('div', { class: 'sub' }, el('h4', { text: 'Gate verdicts (gate.json)' }));
+    const fromFile = R.gate_source && R.gate_source.from === 'gate.json';
+    const box = el('div', { class: 'sub' }, el('h4', { text: fromFile ? 'Gate verdicts (gate.json)' : 'Gate verdicts (run by glint report)' }));
     const scalars = Object.entries(gate).filter(([, v]) => v === null || typeof v !== 'object');
     if (scalars.length) box.appendChild(el('p', {}, scalars.map(([k, v]) => el('span', { class: 'mono' }, k + ': ',
       /verdict|status|result/.test(k) ? verdictBadge(String(v)) : String(v), '   '))));
-    const preferred = ['verdict', 'config', 'kind', 'metric', 'base', 'head', 'ratio', 'interval', 'p_value', 'threshold', 'note'];
+    const preferred = ['verdict', 'improved', 'config', 'kind', 'metric', 'base', 'head', 'ratio', 'interval', 'p_value', 'threshold', 'note'];
     const cell = (c, v) => {
       if (/verdict|status/.test(c) && typeof v === 'string') return el('td', {}, verdictBadge(v));
       if (Array.isArray(v) && v.every(isNum)) return el('td', { class: 'num', text: '[' + v.map(x => fmt(x, 3)).join(', ') + ']' });
@@ -116,38 +117,41 @@
     card.appendChild(el('p', {}, 'Head ', el('code', { text: shortCommit(head.commit) + (head.dirty ? ' (dirty)' : '') }),
       R.base ? [' against ' + (R.base_kind === 'baseline' ? 'baseline ' : 'base '), el('code', { text: shortCommit((R.base.provenance || {}).commit) })] : ' (no base given: nothing to compare against)',
       el('span', { class: 'muted', text: '  ·  report written ' + R.generated })));
-    card.appendChild(el('div', { class: 'badges' }, ['regression', 'failed', 'base failed', 'changed', 'improvement', 'unchanged', 'new', 'removed', 'head only']
-      .filter(v => counts[v]).map(v => el('span', {}, verdictBadge(counts[v] + ' ' + (v === 'head only' ? 'head only' : v + (counts[v] > 1 && v !== 'unchanged' && v !== 'new' && v !== 'removed' ? 's' : '')), true, v)))));
+    card.appendChild(el('div', { class: 'badges' }, ['regression', 'failed', 'base failed', 'changed', 'unknown', 'improvement', 'unchanged', 'new', 'removed', 'head only']
+      .filter(v => counts[v]).map(v => el('span', {}, verdictBadge(counts[v] + ' ' + (v === 'head only' ? 'head only' : v + (counts[v] > 1 && v !== 'unchanged' && v !== 'unknown' && v !== 'new' && v !== 'removed' ? 's' : '')), true, v)))));
     // What was compared: timings only within one device class (the CPU, on a CPU device).
-    const timingNote = (R.gate && R.gate.timings && R.gate.timings.note) || (R.timings && R.timings.note);
+    const timingNote = R.gate && R.gate.timings && R.gate.timings.note;
     if (timingNote) card.appendChild(el('p', { class: 'note timings-not-compared', text: timingNote + '.' }));
     if (R.gate) {
       card.appendChild(el('p', {}, 'Gate: ', verdictBadge(String(R.gate.verdict || 'unknown'), true),
         gateRegressed.size ? ' regressions in ' + [...gateRegressed].join(', ') : ''));
+      if (R.gate_source.from !== 'gate.json')
+        card.appendChild(el('p', { class: 'note', text: 'Verdicts of the gate run by glint report with its default options (' + R.gate_source.note + '); write gate.json with glint gate --json to show that run\'s verdicts instead.' }));
       card.appendChild(gateView(R.gate));
-    } else {
-      card.appendChild(el('p', { class: 'note', text: 'No gate.json in the results folder: the verdicts are the report\'s own comparison of the two folders.' }));
     }
     if (R.base) {
-      const t = R.thresholds;
       card.appendChild(el('div', { class: 'sub' }, el('h4', { text: 'Head vs base, per configuration' }),
-        el('p', { class: 'note', text: 'The report\'s own comparison' + (R.gate ? ' (the gate\'s verdicts above are authoritative)' : '') +
-          ': a time change counts when the medians differ by ×' + t.time_ratio + ' and the repetitions\' ranges do not overlap, with at least ' + t.min_repetitions + ' repetitions a side; FLIP when it moves by more than max(' +
-          t.flip_absolute + ', ' + (100 * t.flip_relative) + '%), relMSE by ' + (100 * t.relmse_relative) + '%; an exact configuration must keep its image hash.' }),
+        el('p', { class: 'note', text: 'Each verdict is the gate\'s: regression, changed or unknown when any of the configuration\'s comparisons is; improvement when one improved beyond its threshold and none is worse; else unchanged.' }),
         el('table', {}, el('thead', {}, el('tr', {}, ['configuration', 'verdict', 'frame ×', 'ΔFLIP', 'ΔrelMSE', 'reasons'].map((h, i) => el('th', { class: i >= 2 && i <= 4 ? 'num' : null, text: h })))),
           el('tbody', {}, R.configs.map(c => {
-            const cmp = c.comparison, d = cmp.metric_deltas || {};
+            const cmp = c.comparison, frame = timeCheck(c.id, 'frame');
             return el('tr', {}, el('td', {}, el('a', { href: '#cfg-' + c.id, class: 'mono', text: c.id })),
               el('td', {}, verdictBadge(cmp.verdict)),
-              el('td', { class: 'num ' + changeClass(cmp.frame && cmp.frame.change), text: cmp.frame && isNum(cmp.frame.ratio) ? fmt(cmp.frame.ratio, 3) : '–' }),
-              el('td', { class: 'num', text: fmtSigned(d.flip) }), el('td', { class: 'num', text: fmtSigned(d.relmse) }),
+              el('td', { class: 'num ' + changeClass(frame), text: frame && isNum(frame.ratio) ? fmt(frame.ratio, 3) : '–' }),
+              el('td', { class: 'num', text: fmtSigned(metricDelta(c, 'flip')) }), el('td', { class: 'num', text: fmtSigned(metricDelta(c, 'relmse')) }),
               el('td', { text: (cmp.reasons || []).join('; ') }));
           })))));
     }
     card.appendChild(el('div', { class: 'sub' }, el('h4', { text: 'Provenance' }), provenanceTable()));
     s.appendChild(card);
   }
-  function changeClass(change) { return change === 'slower' ? 'worse' : change === 'faster' ? 'better' : ''; }
+  // A gate comparison's colour: worse when it regressed, better when it improved.
+  function changeClass(check) { return !check ? '' : check.verdict === 'regression' ? 'worse' : check.improved ? 'better' : ''; }
+  function timeCheck(id, metric) { return gateComparisons().find(g => g.config === id && g.kind === 'time' && g.metric === metric); }
+  function metricDelta(c, m) {
+    const h = c.head && c.head.metrics, b = c.base && c.base.metrics;
+    return h && b && isNum(h[m]) && isNum(b[m]) ? h[m] - b[m] : null;
+  }
 
   // ---------- configurations: viewers with flip, synchronised zoom and pan ----------
   function makeViewGroup() {
@@ -282,7 +286,7 @@
     el('tbody', {}, rows));
   }
 
-  // The gate's comparisons of one configuration (gate.json from `glint gate`), when present.
+  // The gate's comparisons (gate.json from `glint gate`, or the gate run by glint report).
   function gateComparisons() {
     return R.gate && Array.isArray(R.gate.comparisons) ? R.gate.comparisons : [];
   }
@@ -306,7 +310,7 @@
       const card = el('article', { class: 'card config', id: 'cfg-' + c.id, onmouseenter: () => { activeCard = card; } },
         el('div', { class: 'cfg-head' }, el('h3', { class: 'mono', text: c.id }), verdictBadge(c.comparison.verdict),
           el('span', { class: 'meta', text: [c.scene || 'test frame', c.mode, c.width ? c.width + '×' + c.height : '', 'frames ' + c.frames, overrides, c.exact ? 'exact' : ''].filter(Boolean).join(' · ') })),
-        (c.comparison.reasons || []).length ? el('p', { class: 'worse', text: c.comparison.reasons.join('; ') }) : null,
+        (c.comparison.reasons || []).length ? el('p', { class: c.comparison.verdict === 'improvement' ? 'better' : 'worse', text: c.comparison.reasons.join('; ') }) : null,
         gateFor(c.id));
       card.flips = [];
       const viewers = el('div', { class: 'viewers' });
@@ -405,8 +409,7 @@
       allNames.map(n => {
         const hp = ((c.head || {}).passes || []).find(p => p.name === n), bp = ((c.base || {}).passes || []).find(p => p.name === n);
         const ratio = hp && bp && bp.ms.median > 0 ? hp.ms.median / bp.ms.median : null;
-        const cmp = (c.comparison && c.comparison.passes || []).find(p => p.name === n);
-        return el('td', { class: 'num ' + changeClass(cmp && cmp.change) }, hp ? msSpread(hp.ms) : '–', R.base ? el('div', { class: 'muted', text: 'base ' + (bp ? ms(bp.ms) : '–') + (isNum(ratio) ? ' · ×' + fmt(ratio, 3) : '') }) : null);
+        return el('td', { class: 'num ' + changeClass(timeCheck(c.id, n)) }, hp ? msSpread(hp.ms) : '–', R.base ? el('div', { class: 'muted', text: 'base ' + (bp ? ms(bp.ms) : '–') + (isNum(ratio) ? ' · ×' + fmt(ratio, 3) : '') }) : null);
       }),
       el('td', { class: 'num' }, msSpread((c.head || {}).frame_ms)),
       el('td', {}, [c.head && c.head.trace ? el('a', { href: url(c.head.trace), text: 'head' }) : null, c.base && c.base.trace ? [' ', el('a', { href: url(c.base.trace), text: 'base' })] : null])));
