@@ -27,6 +27,7 @@ struct RenderOptions {
     std::string scene;
     RenderMode mode = RenderMode::Hybrid;
     bool listSettings = false;
+    bool listTargets = false;
     std::string out, timings, trace, preview;
 };
 
@@ -41,15 +42,15 @@ void checkResolution(const RenderOptions& options, const gpu::Context& context) 
 
 void run(const RenderOptions& options) {
     Settings settings = defaultSettings();
-    if (options.listSettings) {
-        std::cout << settings.describe();
+    if (options.listSettings || options.listTargets) {
+        std::cout << (options.listSettings ? settings.describe() : describeTargets());
         return;
     }
     applyInjectedDefaults(settings); // test hook: a build with other defaults
     for (const std::string& assignment : options.settings)
         settings.assign(assignment);
     if (options.out.empty())
-        throw InputError("render: --out is required (or use --list-settings)");
+        throw InputError("render: --out is required (or use --list-settings, --list-targets)");
     // Fail before rendering, not after, when an output cannot be written.
     for (const std::string& path : {options.out, options.timings, options.trace, options.preview})
         if (!path.empty())
@@ -64,7 +65,7 @@ void run(const RenderOptions& options) {
     const vk::Extent2D extent(options.width, options.height);
     FrameLoop loop(context, extent, settings, options.mode, scene ? &*scene : nullptr);
     const RunTimings timings = loop.run({options.frames, options.warmup, 2});
-    image::Image hdr = loop.readHdrImage();
+    image::Image hdr = loop.readOutputImage();
     hdr.attributes["glint:version"] = buildInfo().version;
     hdr.attributes["glint:commit"] = buildInfo().gitCommit;
     hdr.attributes["glint:device"] = context.info().name;
@@ -78,13 +79,15 @@ void run(const RenderOptions& options) {
     }
 
     image::writeExr(hdr, options.out);
-    // The preview is the tonemap pass's display image when it ran, else the same display
-    // transform applied on the CPU.
+    // The preview is the tonemap pass's display image when it ran and --out is the final image,
+    // else the same display transform applied on the CPU.
+    const bool debugView = settings.getChoice("debug.view") != "final";
     if (const auto display = loop.readTarget("tonemap.display");
-        display && !options.preview.empty())
+        display && !debugView && !options.preview.empty())
         image::writeDisplayPng(display->withChannels({"R", "G", "B"}), options.preview);
     else if (!options.preview.empty())
-        image::writePreviewPng(hdr, options.preview, settings.getFloat("tonemap.exposure"));
+        image::writePreviewPng(hdr.withChannels({"R", "G", "B"}), options.preview,
+                               settings.getFloat("tonemap.exposure"));
     if (!options.timings.empty())
         writeTextAtomically(
             options.timings,
@@ -130,6 +133,9 @@ void registerRenderCommand(CLI::App& app) {
     command->add_option("--set", options->settings, "setting key=value (repeatable)");
     command->add_flag("--list-settings", options->listSettings,
                       "list every setting with type, default, range and description");
+    command->add_flag("--list-targets", options->listTargets,
+                      "list every render target (for --set debug.view=<target>) with its pass, "
+                      "format and scale");
     command->add_option("--out", options->out, "output OpenEXR file (linear HDR)");
     command->add_option("--timings", options->timings, "write per-pass timings JSON");
     command->add_option("--trace", options->trace, "write a Chrome trace-event JSON (Perfetto)");

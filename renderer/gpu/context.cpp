@@ -115,10 +115,21 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& physical, int index) {
     return info;
 }
 
-vk::raii::Instance createInstance(const vk::raii::Context& loader, bool validation) {
+// `debugUtils` (when given) tells whether VK_EXT_debug_utils is on: enabled wherever the loader
+// offers it, for pass labels in capture tools, and required by validation's messenger.
+vk::raii::Instance createInstance(const vk::raii::Context& loader, bool validation,
+                                  bool* debugUtils = nullptr) {
     const vk::ApplicationInfo app("glint", 1, "glint", 1, VK_API_VERSION_1_3);
     std::vector<const char*> layers;
     std::vector<const char*> extensions;
+    const auto offered = loader.enumerateInstanceExtensionProperties();
+    const bool labels = std::any_of(offered.begin(), offered.end(), [](const auto& e) {
+        return std::string(e.extensionName.data()) == VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+    });
+    if (labels)
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    if (debugUtils)
+        *debugUtils = labels;
     if (validation) {
         const auto available = loader.enumerateInstanceLayerProperties();
         const bool present = std::any_of(available.begin(), available.end(), [](const auto& l) {
@@ -128,7 +139,8 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, bool validati
             throw InputError(std::string("validation requested but ") + kValidationLayer +
                              " is not installed (apt-get install vulkan-validationlayers)");
         layers.push_back(kValidationLayer);
-        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        if (!labels) // the layer provides it
+            extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
     try {
         return vk::raii::Instance(loader, vk::InstanceCreateInfo({}, &app, layers, extensions));
@@ -191,7 +203,7 @@ std::vector<DeviceInfo> listDevices(const ContextOptions& options) {
 Context::Context(const ContextOptions& options)
     : validation_(validationWanted(options))
     , counters_(std::make_unique<MessageCounters>()) {
-    instance_ = createInstance(loader_, validation_);
+    instance_ = createInstance(loader_, validation_, &debugLabels_);
     if (validation_) {
         using Severity = vk::DebugUtilsMessageSeverityFlagBitsEXT;
         using Type = vk::DebugUtilsMessageTypeFlagBitsEXT;
@@ -245,6 +257,16 @@ Context::Context(const ContextOptions& options)
 Context::~Context() {
     if (*device_)
         device_.waitIdle();
+}
+
+void Context::beginLabel(vk::CommandBuffer cmd, const std::string& name) const {
+    if (debugLabels_)
+        cmd.beginDebugUtilsLabelEXT(vk::DebugUtilsLabelEXT(name.c_str()), *device_.getDispatcher());
+}
+
+void Context::endLabel(vk::CommandBuffer cmd) const {
+    if (debugLabels_)
+        cmd.endDebugUtilsLabelEXT(*device_.getDispatcher());
 }
 
 ValidationCounts Context::validationCounts() const {

@@ -67,6 +67,12 @@ public:
     bool validationEnabled() const { return validation_; }
     ValidationCounts validationCounts() const;
 
+    // A VK_EXT_debug_utils label around the commands between the two (a pass's name in a
+    // capture tool); nothing where the instance lacks the extension.
+    bool debugLabels() const { return debugLabels_; }
+    void beginLabel(vk::CommandBuffer cmd, const std::string& name) const;
+    void endLabel(vk::CommandBuffer cmd) const;
+
     // Records one-shot commands, submits them and waits for completion.
     void submitAndWait(const std::function<void(vk::CommandBuffer)>& record);
 
@@ -77,6 +83,7 @@ public:
 
 private:
     bool validation_;
+    bool debugLabels_ = false;
     std::unique_ptr<MessageCounters> counters_;
     vk::raii::Context loader_;
     vk::raii::Instance instance_{nullptr};

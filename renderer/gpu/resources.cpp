@@ -1,5 +1,6 @@
 #include "gpu/resources.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace glint::gpu {
@@ -28,6 +29,7 @@ bool isDepthFormat(vk::Format format) {
 std::uint32_t bytesPerPixel(vk::Format format) {
     switch (format) {
     case vk::Format::eR32G32B32A32Sfloat:
+    case vk::Format::eR32G32B32A32Uint:
         return 16;
     case vk::Format::eR16G16B16A16Sfloat:
         return 8;
@@ -88,13 +90,27 @@ Texture::~Texture() {
     context_->memory().free(allocation_);
 }
 
-void Texture::transition(vk::CommandBuffer cmd, const ImageState& next) {
+vk::ImageMemoryBarrier2 Texture::barrierTo(const ImageState& next) {
     const vk::ImageMemoryBarrier2 barrier(state_.stage, state_.access, next.stage, next.access,
                                           state_.layout, next.layout, VK_QUEUE_FAMILY_IGNORED,
                                           VK_QUEUE_FAMILY_IGNORED, *image_,
                                           vk::ImageSubresourceRange(aspect_, 0, 1, 0, 1));
-    cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, barrier));
     state_ = next;
+    return barrier;
+}
+
+void Texture::transition(vk::CommandBuffer cmd, const ImageState& next) {
+    const vk::ImageMemoryBarrier2 barrier = barrierTo(next);
+    cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, barrier));
+}
+
+void transition(vk::CommandBuffer cmd, std::span<Texture* const> textures, const ImageState& next) {
+    std::vector<vk::ImageMemoryBarrier2> barriers;
+    for (std::size_t i = 0; i < textures.size(); ++i)
+        if (std::find(textures.begin(), textures.begin() + i, textures[i]) == textures.begin() + i)
+            barriers.push_back(textures[i]->barrierTo(next));
+    if (!barriers.empty())
+        cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, barriers));
 }
 
 namespace states {

@@ -61,6 +61,8 @@ public:
 
     // Records a barrier from the last recorded use to `next` and remembers `next`.
     void transition(vk::CommandBuffer cmd, const ImageState& next);
+    // The barrier `transition` would record, for batching several into one; remembers `next`.
+    vk::ImageMemoryBarrier2 barrierTo(const ImageState& next);
 
 private:
     Context* context_;
@@ -81,6 +83,10 @@ ImageState depthAttachment();
 ImageState transferSource();
 ImageState transferDestination();
 } // namespace states
+
+// Moves every texture of `textures` to `next` with one barrier command (a texture listed twice
+// gets one barrier).
+void transition(vk::CommandBuffer cmd, std::span<Texture* const> textures, const ImageState& next);
 
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits.
 void uploadToBuffer(Context& context, const Buffer& destination, std::span<const std::byte> data);

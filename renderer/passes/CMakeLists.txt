@@ -1,32 +1,28 @@
-# One folder per pass: host code and shaders side by side. A new pass adds its sources here and
-# one entry in pipeline/pass_registry.cpp.
-add_library(glint_passes STATIC
-  sky/sky_pass.cpp
-  test_triangle/test_triangle_pass.cpp
-  gbuffer/gbuffer_pass.cpp
-  denoise/signal_denoiser.cpp
-  shadows/shadows_pass.cpp
-  ao/ao_pass.cpp
-  lighting/lighting_pass.cpp
-  taa/taa_pass.cpp
-  tonemap/tonemap_pass.cpp
-  pathtrace/pathtrace_pass.cpp)
-glint_add_shaders(glint_passes
-  sky/sky.comp
-  test_triangle/test_triangle.vert
-  test_triangle/test_triangle.frag
-  gbuffer/gbuffer.vert
-  gbuffer/gbuffer.frag
-  gbuffer/gbuffer_resolve.comp
-  denoise/temporal.comp
-  denoise/spatial.comp
-  shadows/shadow_map.vert
-  shadows/shadow_map.frag
-  shadows/shadows_trace.comp
-  ao/ao_trace.comp
-  lighting/lighting.comp
-  taa/taa.comp
-  tonemap/tonemap.comp
-  pathtrace/pathtrace.comp)
+# One folder per pass: host code and shaders side by side. A new pass is a folder, one line here
+# and one line in pipeline/pass_registry.cpp (passes/README.md).
+add_library(glint_passes STATIC)
 target_link_libraries(glint_passes PUBLIC glint_gpu glint_shading glint_frame_resources
                       PRIVATE glint_warnings)
+
+# Adds every .cpp and shader (.comp, .vert, .frag) of the folder `name` to glint_passes.
+function(glint_add_pass name)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  file(GLOB shaders CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.comp"
+       "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.vert" "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.frag")
+  target_sources(glint_passes PRIVATE ${sources})
+  glint_add_shaders(glint_passes ${shaders})
+endfunction()
+
+# Helpers the passes share: rays per pixel, the signal denoiser.
+glint_add_pass(common)
+glint_add_pass(denoise)
+
+glint_add_pass(sky)
+glint_add_pass(test_triangle)
+glint_add_pass(gbuffer)
+glint_add_pass(shadows)
+glint_add_pass(ao)
+glint_add_pass(lighting)
+glint_add_pass(taa)
+glint_add_pass(tonemap)
+glint_add_pass(pathtrace)

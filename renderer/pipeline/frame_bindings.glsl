@@ -21,4 +21,7 @@ vec2 pixelNdc(ivec2 pixel) {
     return (vec2(pixel) + vec2(0.5) - frame.jitter.xy) / vec2(frameSize()) * 2.0 - 1.0;
 }
 
+// An optional target whose writer may be off is a 1x1 fallback: clamped loads read its value.
+#define GLINT_LOAD_CLAMPED(image, pixel) imageLoad(image, min(pixel, imageSize(image) - 1))
+
 #endif

@@ -13,8 +13,6 @@ namespace glint {
 
 namespace {
 
-constexpr auto kHdrFormat = vk::Format::eR32G32B32A32Sfloat;
-
 // Without a scene: at the origin, looking down -z from slightly above the horizon.
 scene::Camera defaultCamera(const Settings& settings) {
     scene::Camera camera;
@@ -47,26 +45,6 @@ scene::Camera cameraAt(scene::Camera camera, float time) {
     return camera;
 }
 
-FrameResources createResources(gpu::Context& gpu, vk::Extent2D extent, const GpuScene* scene,
-                               const Settings& settings) {
-    using U = vk::ImageUsageFlagBits;
-    const CameraView camera =
-        cameraView(scene ? scene->scene().camera : defaultCamera(settings), extent);
-    return FrameResources{extent,
-                          gpu::Texture(gpu, extent, kHdrFormat,
-                                       U::eStorage | U::eColorAttachment | U::eTransferSrc |
-                                           U::eTransferDst | U::eSampled),
-                          scene,
-                          camera,
-                          camera,
-                          glm::vec2(0.0f),
-                          {},
-                          std::make_unique<gpu::Buffer>(gpu, sizeof(shading::FrameConstants),
-                                                        vk::BufferUsageFlagBits::eStorageBuffer |
-                                                            vk::BufferUsageFlagBits::eTransferDst,
-                                                        gpu::MemoryUse::DeviceLocal)};
-}
-
 unsigned frameKind(RenderMode mode, bool hasScene) {
     if (mode == RenderMode::PathTrace)
         return frames::kPathTrace;
@@ -79,39 +57,95 @@ glm::vec2 jitterOf(std::uint64_t frame) {
     return glm::vec2(shading::halton(0u, index), shading::halton(1u, index)) - glm::vec2(0.5f);
 }
 
+std::vector<const PassRegistration*> enabledPasses(const std::vector<PassRegistration>& registry,
+                                                   unsigned kind, const Settings& settings) {
+    std::vector<const PassRegistration*> enabled;
+    for (const PassRegistration& registration : registry)
+        if ((registration.frames & kind) &&
+            (!registration.optional || settings.getBool(registration.name)))
+            enabled.push_back(&registration);
+    return enabled;
+}
+
+std::vector<PassDeclaration> declarations(const std::vector<const PassRegistration*>& passes) {
+    std::vector<PassDeclaration> result;
+    for (const PassRegistration* pass : passes)
+        result.push_back({pass->name, &pass->io});
+    return result;
+}
+
 } // namespace
 
 FrameLoop::FrameLoop(gpu::Context& gpu, vk::Extent2D extent, const Settings& settings,
-                     RenderMode mode, const scene::Scene* scene)
+                     RenderMode mode, const scene::Scene* scene,
+                     const std::vector<PassRegistration>& registry)
     : gpu_(gpu)
     , settings_(settings)
+    , enabled_(enabledPasses(registry, frameKind(mode, scene != nullptr), settings))
     , scene_(scene ? std::make_unique<GpuScene>(gpu, *scene) : nullptr)
-    , resources_(createResources(gpu, extent, scene_.get(), settings))
+    , camera_(scene ? scene->camera : defaultCamera(settings))
+    , resources_{extent,
+                 scene_.get(),
+                 cameraView(camera_, extent),
+                 cameraView(camera_, extent),
+                 glm::vec2(0.0f),
+                 FrameTargets(gpu, extent, declarations(enabled_)),
+                 std::make_unique<gpu::Buffer>(gpu, sizeof(shading::FrameConstants),
+                                               vk::BufferUsageFlagBits::eStorageBuffer |
+                                                   vk::BufferUsageFlagBits::eTransferDst,
+                                               gpu::MemoryUse::DeviceLocal)}
     , jitter_(mode == RenderMode::Hybrid && settings.getBool("taa"))
     , animate_(settings.getBool("camera.animate")) {
     if (mode == RenderMode::PathTrace && !scene_)
         throw InputError("the path tracer needs a scene (--scene)");
-    const unsigned kind = frameKind(mode, scene_ != nullptr);
-    for (const PassRegistration& registration : passRegistry()) {
-        if (!(registration.frames & kind) ||
-            (registration.optional && !settings.getBool(registration.name)))
-            continue;
-        passes_.emplace_back(registration.name, registration.create(gpu, resources_, settings));
-    }
+    if (const std::string& view = settings.getChoice("debug.view");
+        view != "final" && !resources_.targets.written(view))
+        throw InputError("debug.view=" + view +
+                         ": no pass of this frame writes it (is its pass off?)");
+    createPasses();
+}
+
+void FrameLoop::createPasses() {
+    passes_.clear();
+    for (const PassRegistration* registration : enabled_)
+        passes_.emplace_back(registration->name, registration->create(gpu_, resources_, settings_));
+}
+
+void FrameLoop::setCamera(const scene::Camera& camera) {
+    camera_ = camera;
+    resources_.camera = cameraView(camera_, resources_.extent);
+    resources_.targets.invalidateHistory();
+}
+
+void FrameLoop::resize(vk::Extent2D extent) {
+    resources_.extent = extent;
+    resources_.camera = cameraView(camera_, extent);
+    resources_.targets.resize(gpu_, extent);
+    createPasses(); // passes size their own images (depth, accumulation) by the frame
+}
+
+void FrameLoop::setScene(const scene::Scene& scene) {
+    if (!scene_)
+        throw InputError("a frame without a scene cannot take one");
+    scene_ = std::make_unique<GpuScene>(gpu_, scene);
+    resources_.scene = scene_.get();
+    setCamera(scene.camera);
 }
 
 void FrameLoop::beginFrame(vk::CommandBuffer cmd, std::uint64_t frame) {
+    resources_.targets.beginFrame();
+    const bool fresh = resources_.targets.framesSinceReset() == 0;
     resources_.previousCamera = resources_.camera;
     const glm::vec2 previousJitter = resources_.jitter;
     if (scene_ && animate_)
-        resources_.camera =
-            cameraView(cameraAt(scene_->scene().camera, float(frame) / 30.0f), resources_.extent);
+        resources_.camera = cameraView(cameraAt(camera_, float(frame) / 30.0f), resources_.extent);
     resources_.jitter = jitter_ ? jitterOf(frame) : glm::vec2(0.0f);
-    if (frame == 0)
+    // A frame that starts its history afresh has no previous camera to move from.
+    if (fresh)
         resources_.previousCamera = resources_.camera;
     const shading::FrameConstants constants{
         pinholeCamera(resources_.camera), pinholeCamera(resources_.previousCamera),
-        glm::vec4(resources_.jitter, frame == 0 ? resources_.jitter : previousJitter),
+        glm::vec4(resources_.jitter, fresh ? resources_.jitter : previousJitter),
         glm::uvec4(static_cast<std::uint32_t>(frame),
                    static_cast<std::uint32_t>(settings_.get("seed")), resources_.extent.width,
                    resources_.extent.height)};
@@ -178,13 +212,16 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
         for (std::uint32_t p = 0; p < passes_.size(); ++p) {
             const auto& [name, pass] = passes_[p];
             counters.beginPass(cmd, slot, p);
+            gpu_.beginLabel(cmd, name);
             {
                 gpu::GpuProfiler::Scope scope(profiler, cmd, name);
                 pass->record(context);
                 injection.record(cmd, name);
             }
+            gpu_.endLabel(cmd);
             counters.endPass(cmd, slot, p);
         }
+        resources_.targets.endFrame();
         profiler.endFrame(cmd);
         counters.endFrame(cmd);
         cmd.end();
@@ -202,23 +239,39 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
 
 image::Image FrameLoop::readTexture(gpu::Texture& texture) {
     const std::vector<std::byte> bytes = gpu::readTexture(gpu_, texture);
-    const vk::Extent2D extent = resources_.extent;
+    const vk::Extent2D extent = texture.extent();
     image::Image image(static_cast<int>(extent.width), static_cast<int>(extent.height),
                        {"R", "G", "B", "A"});
-    const bool bytesPerChannel = texture.format() == vk::Format::eR8G8B8A8Unorm;
-    if (bytesPerChannel) {
+    switch (texture.format()) {
+    case vk::Format::eR8G8B8A8Unorm:
         for (std::size_t i = 0; i < image.pixels.size(); ++i)
             image.pixels[i] = float(std::to_integer<std::uint8_t>(bytes[i])) / 255.0f;
-    } else if (texture.format() == vk::Format::eR32G32B32A32Sfloat) {
+        break;
+    case vk::Format::eR32G32B32A32Sfloat:
         std::memcpy(image.pixels.data(), bytes.data(), bytes.size());
-    } else {
-        throw std::logic_error("readTexture: unsupported format");
+        break;
+    case vk::Format::eR32G32B32A32Uint: // ids and packed values, as numbers
+        for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+            std::uint32_t value;
+            std::memcpy(&value, bytes.data() + 4 * i, 4);
+            image.pixels[i] = float(value);
+        }
+        break;
+    default:
+        throw std::logic_error("readTexture: unsupported format " +
+                               vk::to_string(texture.format()));
     }
     return image;
 }
 
+image::Image FrameLoop::readOutputImage() {
+    const std::string& view = settings_.getChoice("debug.view");
+    return view == "final" ? readHdrImage() : *readTarget(view);
+}
+
 image::Image FrameLoop::readHdrImage() {
-    image::Image image = readTexture(resources_.hdrColor).withChannels({"R", "G", "B"});
+    image::Image image =
+        readTexture(resources_.targets.get(kColorTarget)).withChannels({"R", "G", "B"});
     for (const auto& [name, pass] : passes_)
         pass->addOutputChannels(gpu_, image);
     applyInjectedBias(image); // GLINT_INJECT_BIAS test hook
@@ -226,10 +279,9 @@ image::Image FrameLoop::readHdrImage() {
 }
 
 std::optional<image::Image> FrameLoop::readTarget(const std::string& name) {
-    gpu::Texture* texture = resources_.target(name);
-    if (!texture)
+    if (!resources_.targets.written(name))
         return std::nullopt;
-    return readTexture(*texture);
+    return readTexture(resources_.targets.get(name));
 }
 
 } // namespace glint

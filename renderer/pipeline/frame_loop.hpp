@@ -28,32 +28,47 @@ struct RunTimings {
 class FrameLoop {
 public:
     // Without a scene only passes that need none can run (the hybrid mode's test frame).
+    // `registry`: the passes to choose from, in frame order (tests add their own). Throws
+    // InputError when the enabled passes' reads and writes do not fit (pipeline/pass_io.hpp).
     FrameLoop(gpu::Context& gpu, vk::Extent2D extent, const Settings& settings,
-              RenderMode mode = RenderMode::Hybrid, const scene::Scene* scene = nullptr);
+              RenderMode mode = RenderMode::Hybrid, const scene::Scene* scene = nullptr,
+              const std::vector<PassRegistration>& registry = passRegistry());
     ~FrameLoop();
 
     RunTimings run(const FrameLoopOptions& options);
     // The linear HDR image (channels R, G, B, plus any the passes add) of the last frame.
     image::Image readHdrImage();
+    // What --out writes: the HDR image, or the target `debug.view` names.
+    image::Image readOutputImage();
 
-    // A pass's render target after the last frame as RGBA floats (8-bit targets in [0, 1]),
-    // or nothing when no pass created it (the display image is "tonemap.display").
+    // A render target after the last frame as floats (8-bit targets in [0, 1], integer
+    // targets as their values), or nothing when no pass of this frame writes it.
     std::optional<image::Image> readTarget(const std::string& name);
 
+    // Between runs: a camera cut (history is dropped), another size (every target and pass is
+    // created again), another scene (history is dropped). Each starts the history afresh.
+    void setCamera(const scene::Camera& camera);
+    void resize(vk::Extent2D extent);
+    void setScene(const scene::Scene& scene);
+
     std::vector<std::string> passNames() const;
+    const FrameTargets& targets() const { return resources_.targets; }
 
 private:
+    void createPasses();
     void beginFrame(vk::CommandBuffer cmd, std::uint64_t frame);
     image::Image readTexture(gpu::Texture& texture);
 
     gpu::Context& gpu_;
     const Settings& settings_;
+    std::vector<const PassRegistration*> enabled_; // in frame order
     std::unique_ptr<GpuScene> scene_;
+    scene::Camera camera_; // the scene's, or the one setCamera gave
     FrameResources resources_;
     std::vector<std::pair<std::string, std::unique_ptr<Pass>>> passes_;
     std::uint64_t nextFrame_ = 0;
     bool jitter_;  // sub-pixel raster jitter for TAA
-    bool animate_; // the camera follows the scene's path
+    bool animate_; // the camera follows its path
 };
 
 } // namespace glint

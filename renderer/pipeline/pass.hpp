@@ -6,12 +6,12 @@
 #include "gpu/profiler.hpp"
 #include "gpu/resources.hpp"
 #include "image/image.hpp"
+#include "pipeline/frame_targets.hpp"
 #include "pipeline/settings.hpp"
 #include "scene/scene.hpp"
 #include "shading/camera.glsl"
 
 #include <glm/glm.hpp>
-#include <map>
 #include <memory>
 #include <string>
 
@@ -32,22 +32,13 @@ struct CameraView {
 // Targets and inputs shared by the passes of a frame.
 struct FrameResources {
     vk::Extent2D extent;
-    gpu::Texture hdrColor;           // linear HDR radiance, RGBA32F: what --out writes
     const GpuScene* scene = nullptr; // null when rendering without a scene
     CameraView camera;               // this frame's camera
     CameraView previousCamera;       // the previous frame's, for motion vectors and reprojection
     glm::vec2 jitter{0.0f};          // sub-pixel offset of this frame's raster, pixels (TAA)
-    // Textures a pass produces for later passes, by name ("gbuffer.surface"). A pass creates its
-    // outputs when it is created; a consumer looks them up while recording and treats a missing
-    // one as "that pass is off".
-    std::map<std::string, std::unique_ptr<gpu::Texture>> targets;
+    FrameTargets targets;            // every declared target, by name
     // shading::FrameConstants of the frame being recorded (cameras, jitter, frame index).
     std::unique_ptr<gpu::Buffer> frameConstants;
-
-    gpu::Texture& createTarget(gpu::Context& gpu, const std::string& name, vk::Format format,
-                               vk::ImageUsageFlags usage = vk::ImageUsageFlagBits::eStorage);
-    gpu::Texture* target(const std::string& name) const;
-    gpu::Texture& requireTarget(const std::string& name) const; // throws when absent
 
     // Hybrid passes bind the scene at 0..11 and the frame constants at 12
     // (pipeline/frame_bindings.glsl); their own bindings follow from kFirstPassBinding, which
@@ -66,22 +57,17 @@ struct PassContext {
     gpu::GpuProfiler& profiler;
 
     gpu::GpuProfiler::Scope subScope(const std::string& name) { return {profiler, cmd, name}; }
-
-    // The frame bindings, then `images` from kFirstPassBinding on, each made ready for compute
-    // access (storage images in the general layout).
-    gpu::DescriptorWrites frameWrites(std::initializer_list<gpu::Texture*> images);
+    gpu::Texture& target(const std::string& name) const { return resources.targets.get(name); }
+    bool historyValid(const std::string& name) const {
+        return resources.targets.historyValid(name);
+    }
 };
-
-// The interface of a hybrid compute pass: the frame bindings, then `storageImages` images.
-gpu::PipelineInterface frameComputeInterface(std::uint32_t storageImages,
-                                             std::uint32_t pushConstantBytes = 0,
-                                             std::vector<std::uint32_t> specialization = {});
 
 class Pass {
 public:
     virtual ~Pass() = default;
     virtual void record(PassContext& context) = 0;
-    // Lets a pass add channels to the output image (R, G, B of hdrColor) after the last frame.
+    // Lets a pass add channels to the output image (R, G, B of the colour) after the last frame.
     virtual void addOutputChannels(gpu::Context&, image::Image&) {}
 };
 
@@ -96,22 +82,27 @@ namespace frames {
 constexpr unsigned kTest = 1u, kHybrid = 2u, kPathTrace = 4u;
 } // namespace frames
 
-// One entry per pass in frame order (pipeline/pass_registry.cpp). A pass not in this frame, or
-// an optional pass whose on/off key (its name) is 0, is not created, not recorded and absent
-// from the timings.
+// A pass's registration, exported from its folder; pipeline/pass_registry.cpp lists them in frame
+// order. A pass not in this frame, or an optional pass whose on/off key (its name) is 0, is not
+// created, not recorded and absent from the timings.
 struct PassRegistration {
     std::string name;
     std::string description;
     unsigned frames; // bits of frames::
     bool optional;   // has an on/off key named after the pass
-    std::unique_ptr<Pass> (*create)(gpu::Context& gpu, FrameResources& resources,
+    PassIo io;       // what it reads and writes
+    std::unique_ptr<Pass> (*create)(gpu::Context& gpu, const FrameResources& resources,
                                     const Settings& settings);
-    std::vector<SettingDefinition> settings; // the pass's own keys besides its on/off key
+    std::vector<SettingDefinition> settings{}; // the pass's own keys besides its on/off key
 };
 
 const std::vector<PassRegistration>& passRegistry();
 
+// A table of every target the passes of `registry` create: name, pass, format, scale, what it
+// holds (`glint render --list-targets`).
+std::string describeTargets(const std::vector<PassRegistration>& registry = passRegistry());
+
 // Every setting of the renderer: frame-level keys, then each pass's on/off key and its own keys.
-Settings defaultSettings();
+Settings defaultSettings(const std::vector<PassRegistration>& registry = passRegistry());
 
 } // namespace glint

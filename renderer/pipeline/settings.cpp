@@ -44,6 +44,16 @@ std::string choiceList(const SettingDefinition& d) {
     return list;
 }
 
+// A long list (debug.view's targets) would widen the whole table: its first entries and the count.
+std::string choiceColumn(const SettingDefinition& d) {
+    const std::string list = choiceList(d);
+    constexpr std::size_t kWidest = 40;
+    if (list.size() <= kWidest || d.choices.size() < 3)
+        return list;
+    return d.choices[0] + "|" + d.choices[1] + "|... (" + std::to_string(d.choices.size()) +
+           " choices)";
+}
+
 } // namespace
 
 SettingDefinition choiceSetting(std::string name, std::vector<std::string> choices,
@@ -143,7 +153,7 @@ std::string Settings::describe() const {
     std::vector<Row> rows = {{"name", "type", "default", "range", "description"}};
     for (const SettingDefinition& d : definitions_)
         rows.push_back({d.name, typeName(d.type), formatValue(d, d.defaultValue),
-                        d.type == SettingType::Choice ? choiceList(d)
+                        d.type == SettingType::Choice ? choiceColumn(d)
                                                       : "[" + formatValue(d, d.minimum) + ", " +
                                                             formatValue(d, d.maximum) + "]",
                         d.description});

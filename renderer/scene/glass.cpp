@@ -11,7 +11,7 @@ namespace glint::scene {
 
 namespace {
 
-constexpr float sphereRadius = 0.45f;
+constexpr float kGlassSphereRadius = 0.45f;
 
 // Absorption coefficients (1/m) of a random hue: light crossing half a metre keeps between about
 // 5% and 90% per channel.
@@ -48,7 +48,7 @@ Scene makeGlass(std::uint32_t seed) {
     place(scene, makePlane({12.0f, 5.0f}), diffuseMaterial("back wall", glm::vec3(0.7f)),
           upright({0.0f, 2.5f, -3.0f}, 0.0f));
 
-    const Mesh sphere = makeSphere(sphereRadius, 64, 32);
+    const Mesh sphere = makeSphere(kGlassSphereRadius, 64, 32);
     const Material spheres[] = {
         glassMaterial("clear glass", 0.0f),
         glassMaterial("frosted glass", 0.3f),
@@ -59,7 +59,7 @@ Scene makeGlass(std::uint32_t seed) {
     for (std::size_t i = 0; i < std::size(spheres); ++i) {
         const float x = (static_cast<float>(i) - 2.0f) * 1.2f;
         place(scene, sphere, spheres[i],
-              placement(glm::vec3(x, sphereRadius, 0.0f) + jitter(random)));
+              placement(glm::vec3(x, kGlassSphereRadius, 0.0f) + jitter(random)));
     }
 
     // One random draw per statement: the order of evaluation of function arguments is

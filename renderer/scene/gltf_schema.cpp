@@ -11,7 +11,7 @@ namespace glint::scene {
 
 namespace {
 
-enum class Shape {
+enum class JsonShape {
     Object,    // an object with `members`
     Objects,   // an array of such objects
     Index,     // a non-negative integer that fits an int (tinygltf stores indices as int)
@@ -28,118 +28,121 @@ enum class Shape {
 
 struct Rule {
     std::string_view key;
-    Shape shape;
+    JsonShape shape;
     const Rule* members = nullptr;
     std::size_t memberCount = 0;
     std::size_t length = 0;
     bool required = false;
 };
 
-constexpr Rule scalar(std::string_view key, Shape shape, bool required = false) {
+constexpr Rule scalar(std::string_view key, JsonShape shape, bool required = false) {
     return {key, shape, nullptr, 0, 0, required};
 }
 constexpr Rule numbers(std::string_view key, std::size_t length) {
-    return {key, Shape::Numbers, nullptr, 0, length};
+    return {key, JsonShape::Numbers, nullptr, 0, length};
 }
 template <std::size_t N>
-constexpr Rule nested(std::string_view key, Shape shape, const Rule (&members)[N],
+constexpr Rule nested(std::string_view key, JsonShape shape, const Rule (&members)[N],
                       bool required = false) {
     return {key, shape, members, N, 0, required};
 }
 
 // Objects glint does not read: only the properties every object has are checked.
-constexpr Rule commonRules[] = {scalar("name", Shape::String)};
+constexpr Rule commonRules[] = {scalar("name", JsonShape::String)};
 constexpr Rule textureInfoRules[] = {
-    scalar("index", Shape::Index, true), scalar("texCoord", Shape::Index),
-    scalar("scale", Shape::Number), scalar("strength", Shape::Number)};
+    scalar("index", JsonShape::Index, true), scalar("texCoord", JsonShape::Index),
+    scalar("scale", JsonShape::Number), scalar("strength", JsonShape::Number)};
 constexpr Rule pbrRules[] = {
-    numbers("baseColorFactor", 4), nested("baseColorTexture", Shape::Object, textureInfoRules),
-    scalar("metallicFactor", Shape::Number), scalar("roughnessFactor", Shape::Number),
-    nested("metallicRoughnessTexture", Shape::Object, textureInfoRules)};
-constexpr Rule materialRules[] = {nested("pbrMetallicRoughness", Shape::Object, pbrRules),
-                                  nested("normalTexture", Shape::Object, textureInfoRules),
-                                  nested("occlusionTexture", Shape::Object, textureInfoRules),
-                                  nested("emissiveTexture", Shape::Object, textureInfoRules),
+    numbers("baseColorFactor", 4), nested("baseColorTexture", JsonShape::Object, textureInfoRules),
+    scalar("metallicFactor", JsonShape::Number), scalar("roughnessFactor", JsonShape::Number),
+    nested("metallicRoughnessTexture", JsonShape::Object, textureInfoRules)};
+constexpr Rule materialRules[] = {nested("pbrMetallicRoughness", JsonShape::Object, pbrRules),
+                                  nested("normalTexture", JsonShape::Object, textureInfoRules),
+                                  nested("occlusionTexture", JsonShape::Object, textureInfoRules),
+                                  nested("emissiveTexture", JsonShape::Object, textureInfoRules),
                                   numbers("emissiveFactor", 3),
-                                  scalar("alphaMode", Shape::String),
-                                  scalar("alphaCutoff", Shape::Number),
-                                  scalar("doubleSided", Shape::Bool)};
-constexpr Rule primitiveRules[] = {scalar("attributes", Shape::IndexMap, true),
-                                   scalar("indices", Shape::Index),
-                                   scalar("material", Shape::Index), scalar("mode", Shape::Index),
-                                   scalar("targets", Shape::IndexMaps)};
-constexpr Rule meshRules[] = {nested("primitives", Shape::Objects, primitiveRules, true),
+                                  scalar("alphaMode", JsonShape::String),
+                                  scalar("alphaCutoff", JsonShape::Number),
+                                  scalar("doubleSided", JsonShape::Bool)};
+constexpr Rule primitiveRules[] = {
+    scalar("attributes", JsonShape::IndexMap, true), scalar("indices", JsonShape::Index),
+    scalar("material", JsonShape::Index), scalar("mode", JsonShape::Index),
+    scalar("targets", JsonShape::IndexMaps)};
+constexpr Rule meshRules[] = {nested("primitives", JsonShape::Objects, primitiveRules, true),
                               numbers("weights", 0)};
-constexpr Rule nodeRules[] = {scalar("children", Shape::Indices),
-                              scalar("mesh", Shape::Index),
-                              scalar("camera", Shape::Index),
-                              scalar("skin", Shape::Index),
+constexpr Rule nodeRules[] = {scalar("children", JsonShape::Indices),
+                              scalar("mesh", JsonShape::Index),
+                              scalar("camera", JsonShape::Index),
+                              scalar("skin", JsonShape::Index),
                               numbers("matrix", 16),
                               numbers("rotation", 4),
                               numbers("scale", 3),
                               numbers("translation", 3),
                               numbers("weights", 0)};
-constexpr Rule sparseIndicesRules[] = {scalar("bufferView", Shape::Index, true),
-                                       scalar("byteOffset", Shape::Size),
-                                       scalar("componentType", Shape::Index, true)};
-constexpr Rule sparseValuesRules[] = {scalar("bufferView", Shape::Index, true),
-                                      scalar("byteOffset", Shape::Size)};
-constexpr Rule sparseRules[] = {scalar("count", Shape::Size, true),
-                                nested("indices", Shape::Object, sparseIndicesRules, true),
-                                nested("values", Shape::Object, sparseValuesRules, true)};
-constexpr Rule accessorRules[] = {scalar("bufferView", Shape::Index),
-                                  scalar("byteOffset", Shape::Size),
-                                  scalar("componentType", Shape::Index, true),
-                                  scalar("normalized", Shape::Bool),
-                                  scalar("count", Shape::Size, true),
-                                  scalar("type", Shape::String, true),
+constexpr Rule sparseIndicesRules[] = {scalar("bufferView", JsonShape::Index, true),
+                                       scalar("byteOffset", JsonShape::Size),
+                                       scalar("componentType", JsonShape::Index, true)};
+constexpr Rule sparseValuesRules[] = {scalar("bufferView", JsonShape::Index, true),
+                                      scalar("byteOffset", JsonShape::Size)};
+constexpr Rule sparseRules[] = {scalar("count", JsonShape::Size, true),
+                                nested("indices", JsonShape::Object, sparseIndicesRules, true),
+                                nested("values", JsonShape::Object, sparseValuesRules, true)};
+constexpr Rule accessorRules[] = {scalar("bufferView", JsonShape::Index),
+                                  scalar("byteOffset", JsonShape::Size),
+                                  scalar("componentType", JsonShape::Index, true),
+                                  scalar("normalized", JsonShape::Bool),
+                                  scalar("count", JsonShape::Size, true),
+                                  scalar("type", JsonShape::String, true),
                                   numbers("max", 0),
                                   numbers("min", 0),
-                                  nested("sparse", Shape::Object, sparseRules)};
+                                  nested("sparse", JsonShape::Object, sparseRules)};
 constexpr Rule bufferViewRules[] = {
-    scalar("buffer", Shape::Index, true), scalar("byteOffset", Shape::Size),
-    scalar("byteLength", Shape::Size, true), scalar("byteStride", Shape::Size),
-    scalar("target", Shape::Index)};
-constexpr Rule bufferRules[] = {scalar("uri", Shape::String),
-                                scalar("byteLength", Shape::Size, true)};
-constexpr Rule imageRules[] = {scalar("uri", Shape::String), scalar("mimeType", Shape::String),
-                               scalar("bufferView", Shape::Index)};
-constexpr Rule textureRules[] = {scalar("sampler", Shape::Index), scalar("source", Shape::Index)};
-constexpr Rule samplerRules[] = {scalar("magFilter", Shape::Index),
-                                 scalar("minFilter", Shape::Index), scalar("wrapS", Shape::Index),
-                                 scalar("wrapT", Shape::Index)};
-constexpr Rule sceneRules[] = {scalar("nodes", Shape::Indices)};
+    scalar("buffer", JsonShape::Index, true), scalar("byteOffset", JsonShape::Size),
+    scalar("byteLength", JsonShape::Size, true), scalar("byteStride", JsonShape::Size),
+    scalar("target", JsonShape::Index)};
+constexpr Rule bufferRules[] = {scalar("uri", JsonShape::String),
+                                scalar("byteLength", JsonShape::Size, true)};
+constexpr Rule imageRules[] = {scalar("uri", JsonShape::String),
+                               scalar("mimeType", JsonShape::String),
+                               scalar("bufferView", JsonShape::Index)};
+constexpr Rule textureRules[] = {scalar("sampler", JsonShape::Index),
+                                 scalar("source", JsonShape::Index)};
+constexpr Rule samplerRules[] = {
+    scalar("magFilter", JsonShape::Index), scalar("minFilter", JsonShape::Index),
+    scalar("wrapS", JsonShape::Index), scalar("wrapT", JsonShape::Index)};
+constexpr Rule sceneRules[] = {scalar("nodes", JsonShape::Indices)};
 constexpr Rule assetRules[] = {
-    scalar("version", Shape::String, true), scalar("minVersion", Shape::String),
-    scalar("generator", Shape::String), scalar("copyright", Shape::String)};
-constexpr Rule rootRules[] = {nested("asset", Shape::Object, assetRules, true),
-                              scalar("scene", Shape::Index),
-                              nested("scenes", Shape::Objects, sceneRules),
-                              nested("nodes", Shape::Objects, nodeRules),
-                              nested("meshes", Shape::Objects, meshRules),
-                              nested("accessors", Shape::Objects, accessorRules),
-                              nested("bufferViews", Shape::Objects, bufferViewRules),
-                              nested("buffers", Shape::Objects, bufferRules),
-                              nested("materials", Shape::Objects, materialRules),
-                              nested("textures", Shape::Objects, textureRules),
-                              nested("images", Shape::Objects, imageRules),
-                              nested("samplers", Shape::Objects, samplerRules),
-                              nested("cameras", Shape::Objects, commonRules),
-                              nested("skins", Shape::Objects, commonRules),
-                              nested("animations", Shape::Objects, commonRules),
-                              scalar("extensionsUsed", Shape::Strings),
-                              scalar("extensionsRequired", Shape::Strings)};
+    scalar("version", JsonShape::String, true), scalar("minVersion", JsonShape::String),
+    scalar("generator", JsonShape::String), scalar("copyright", JsonShape::String)};
+constexpr Rule rootRules[] = {nested("asset", JsonShape::Object, assetRules, true),
+                              scalar("scene", JsonShape::Index),
+                              nested("scenes", JsonShape::Objects, sceneRules),
+                              nested("nodes", JsonShape::Objects, nodeRules),
+                              nested("meshes", JsonShape::Objects, meshRules),
+                              nested("accessors", JsonShape::Objects, accessorRules),
+                              nested("bufferViews", JsonShape::Objects, bufferViewRules),
+                              nested("buffers", JsonShape::Objects, bufferRules),
+                              nested("materials", JsonShape::Objects, materialRules),
+                              nested("textures", JsonShape::Objects, textureRules),
+                              nested("images", JsonShape::Objects, imageRules),
+                              nested("samplers", JsonShape::Objects, samplerRules),
+                              nested("cameras", JsonShape::Objects, commonRules),
+                              nested("skins", JsonShape::Objects, commonRules),
+                              nested("animations", JsonShape::Objects, commonRules),
+                              scalar("extensionsUsed", JsonShape::Strings),
+                              scalar("extensionsRequired", JsonShape::Strings)};
 
 // The extensions the importer reads, with the properties it reads from them.
 constexpr Rule clearcoatRules[] = {
-    scalar("clearcoatFactor", Shape::Number), scalar("clearcoatRoughnessFactor", Shape::Number),
-    nested("clearcoatTexture", Shape::Object, textureInfoRules),
-    nested("clearcoatRoughnessTexture", Shape::Object, textureInfoRules),
-    nested("clearcoatNormalTexture", Shape::Object, textureInfoRules)};
-constexpr Rule emissiveStrengthRules[] = {scalar("emissiveStrength", Shape::Number)};
+    scalar("clearcoatFactor", JsonShape::Number),
+    scalar("clearcoatRoughnessFactor", JsonShape::Number),
+    nested("clearcoatTexture", JsonShape::Object, textureInfoRules),
+    nested("clearcoatRoughnessTexture", JsonShape::Object, textureInfoRules),
+    nested("clearcoatNormalTexture", JsonShape::Object, textureInfoRules)};
+constexpr Rule emissiveStrengthRules[] = {scalar("emissiveStrength", JsonShape::Number)};
 constexpr std::array supportedExtensions = {
-    nested("KHR_materials_clearcoat", Shape::Object, clearcoatRules),
-    nested("KHR_materials_emissive_strength", Shape::Object, emissiveStrengthRules)};
+    nested("KHR_materials_clearcoat", JsonShape::Object, clearcoatRules),
+    nested("KHR_materials_emissive_strength", JsonShape::Object, emissiveStrengthRules)};
 
 void checkObject(const JsonNode& node, const Rule* rules, std::size_t count);
 
@@ -149,50 +152,50 @@ void checkIndex(const JsonNode& node) {
 
 void checkValue(const JsonNode& node, const Rule& rule) {
     switch (rule.shape) {
-    case Shape::Object:
+    case JsonShape::Object:
         checkObject(node, rule.members, rule.memberCount);
         break;
-    case Shape::Objects:
+    case JsonShape::Objects:
         for (const JsonNode& element : node.elements(rule.required ? 1 : 0))
             checkObject(element, rule.members, rule.memberCount);
         break;
-    case Shape::Index:
+    case JsonShape::Index:
         checkIndex(node);
         break;
-    case Shape::Indices:
+    case JsonShape::Indices:
         for (const JsonNode& element : node.elements())
             checkIndex(element);
         break;
-    case Shape::IndexMap:
+    case JsonShape::IndexMap:
         JsonObject{node}; // throws unless an object
         for (const auto& item : node.json().items())
             checkIndex(node.member(item.key()));
         break;
-    case Shape::IndexMaps:
+    case JsonShape::IndexMaps:
         for (const JsonNode& element : node.elements())
-            checkValue(element, scalar(rule.key, Shape::IndexMap));
+            checkValue(element, scalar(rule.key, JsonShape::IndexMap));
         break;
-    case Shape::Size:
+    case JsonShape::Size:
         node.integer(0, UINT32_MAX);
         break;
-    case Shape::Number:
+    case JsonShape::Number:
         node.number();
         break;
-    case Shape::Numbers:
+    case JsonShape::Numbers:
         if (rule.length > 0)
             node.numbers(rule.length);
         else
             for (const JsonNode& element : node.elements())
                 element.number();
         break;
-    case Shape::String:
+    case JsonShape::String:
         node.string();
         break;
-    case Shape::Strings:
+    case JsonShape::Strings:
         for (const JsonNode& element : node.elements())
             element.string();
         break;
-    case Shape::Bool:
+    case JsonShape::Bool:
         node.boolean();
         break;
     }

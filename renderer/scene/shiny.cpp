@@ -13,7 +13,7 @@ namespace glint::scene {
 namespace {
 
 constexpr int roughnessSteps = 9; // spheres per row: roughness 0, 1/8, ..., 1
-constexpr float sphereRadius = 0.35f;
+constexpr float kShinySphereRadius = 0.35f;
 constexpr float sphereSpacing = 0.8f;
 constexpr int tilesPerTexture = 4;
 constexpr float floorSize = 24.0f;
@@ -43,7 +43,7 @@ void addRoughnessRow(Scene& scene, const Mesh& sphere, float z, const char* pref
         const std::uint32_t material =
             addMaterial(scene, make(prefix + std::to_string(i), roughness));
         const float x = (static_cast<float>(i) - 0.5f * (roughnessSteps - 1)) * sphereSpacing;
-        addInstance(scene, addMesh(scene, sphere, material), placement({x, sphereRadius, z}));
+        addInstance(scene, addMesh(scene, sphere, material), placement({x, kShinySphereRadius, z}));
     }
 }
 
@@ -82,7 +82,7 @@ Scene makeShiny(std::uint32_t seed) {
                                           glm::radians(90.0f), glm::vec3(1, 0, 0));
     addInstance(scene, addMesh(scene, makePlane({12.0f, 4.0f}), addMaterial(scene, wall)), upright);
 
-    const Mesh sphere = makeSphere(sphereRadius, 64, 32);
+    const Mesh sphere = makeSphere(kShinySphereRadius, 64, 32);
     addRoughnessRow(scene, sphere, 0.0f, "metal roughness step ", silver);
     addRoughnessRow(scene, sphere, -1.0f, "plastic roughness step ", redPlastic);
 

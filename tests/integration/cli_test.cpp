@@ -152,6 +152,48 @@ TEST(Cli, ListSettingsNamesEveryPassKey) {
     EXPECT_NE(r.out.find("raytrace|raster"), std::string::npos) << "choices are listed";
 }
 
+TEST(Cli, ListTargetsNamesEveryTargetWithFormatAndScale) {
+    const Result r = runGlint("render --list-targets");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* target :
+         {"color", "gbuffer.visibility", "gbuffer.normal_depth", "gbuffer.motion", "shadows.raw",
+          "shadows.visibility", "ao.denoise.accumulated", "taa.resolved", "tonemap.display"})
+        EXPECT_NE(r.out.find(target), std::string::npos) << target;
+    EXPECT_NE(r.out.find("R32G32B32A32Sfloat"), std::string::npos);
+    EXPECT_NE(r.out.find("(+ .previous)"), std::string::npos) << "history targets are marked";
+}
+
+TEST(Cli, DebugViewWritesTheNamedTargetInsteadOfTheLitImage) {
+    const auto dir = scratchDirectory();
+    const std::string common = "render --scene cornell --width 40 --height 24 --frames 2";
+    ASSERT_EQ(runGlint(common + " --out " + (dir / "lit.exr").string()).exitCode, 0);
+    const Result r =
+        runGlint(common + " --set debug.view=ao.visibility --out " + (dir / "ao.exr").string() +
+                 " --preview " + (dir / "ao.png").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto red = [](const fs::path& path) {
+        return glint::image::readImage(path).withChannels({"R"});
+    };
+    const glint::image::Image lit = red(dir / "lit.exr");
+    const glint::image::Image ao = red(dir / "ao.exr");
+    ASSERT_EQ(ao.width, 40);
+    EXPECT_NE(ao.pixels, lit.pixels);
+    bool occluded = false;
+    for (const float visibility : ao.pixels) {
+        ASSERT_GE(visibility, 0.0f);
+        ASSERT_LE(visibility, 1.0f);
+        occluded = occluded || visibility < 0.9f;
+    }
+    EXPECT_TRUE(occluded) << "the Cornell box's corners are occluded";
+    EXPECT_TRUE(fs::exists(dir / "ao.png"));
+
+    const Result off = runGlint(common + " --set debug.view=ao.visibility --set ao=0 --out " +
+                                (dir / "off.exr").string());
+    EXPECT_EQ(off.exitCode, 2);
+    EXPECT_NE(off.err.find("ao.visibility"), std::string::npos) << off.err;
+    EXPECT_FALSE(fs::exists(dir / "off.exr"));
+}
+
 TEST(Cli, HybridSettingErrorsNameTheKey) {
     for (const auto& [assignment, key] :
          std::vector<std::pair<std::string, std::string>>{{"shadows.rpp=0.3", "shadows.rpp"},

@@ -23,8 +23,10 @@ add_executable(gpu_tests
   gpu/gpu_trace_test.cpp
   gpu/pathtrace_test.cpp
   gpu/hybrid_test.cpp
-  gpu/pass_counters_test.cpp)
-glint_add_shaders(gpu_tests gpu/pattern.comp gpu/busy.comp)
+  gpu/pass_counters_test.cpp
+  gpu/pass_graph_test.cpp
+  gpu/test_pass/copy_pass.cpp)
+glint_add_shaders(gpu_tests gpu/pattern.comp gpu/busy.comp gpu/test_pass/copy_target.comp)
 target_link_libraries(gpu_tests PRIVATE glint_pipeline glint_reference glint_scene GTest::gtest_main
                       glint_warnings)
 target_compile_definitions(gpu_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,15 +1,16 @@
 #include "passes/ao/ao_pass.hpp"
 
-#include "gpu/pipelines.hpp"
 #include "passes/ao/ao_trace.comp.h"
+#include "passes/common/ray_rate.hpp"
 #include "passes/denoise/signal_denoiser.hpp"
-#include "passes/shadows/shadows_pass.hpp"
 
 namespace glint {
 
 namespace {
 
 constexpr auto kSignalFormat = vk::Format::eR32G32B32A32Sfloat;
+const std::string kRaw = "ao.raw";
+const std::string kVisibility = "ao.visibility";
 
 struct TraceParameters {
     glm::uvec4 rays;
@@ -18,47 +19,55 @@ struct TraceParameters {
 
 class AoPass : public Pass {
 public:
-    AoPass(gpu::Context& gpu, FrameResources& resources, const Settings& settings)
+    AoPass(gpu::Context& gpu, const Settings& settings)
         : rate_(rayRate(settings, "ao.rpp"))
         , radius_(settings.getFloat("ao.radius"))
-        , trace_(gpu, passes_ao_ao_trace_comp,
-                 frameComputeInterface(3, sizeof(TraceParameters),
-                                       {settings.getChoice("ao.mode") == "ssao" ? 1u : 0u}))
-        , denoiser_(gpu, resources, settings, "ao", rate_.second)
-        , raw_(gpu, resources.extent, kSignalFormat, vk::ImageUsageFlagBits::eStorage) {
-        resources.createTarget(gpu, "ao.visibility", kSignalFormat);
-    }
+        , trace_(gpu, passes_ao_ao_trace_comp, {"gbuffer.visibility", kRaw, "gbuffer.normal_depth"},
+                 {.pushConstantBytes = sizeof(TraceParameters),
+                  .specialization = {settings.getChoice("ao.mode") == "ssao" ? 1u : 0u}})
+        , denoiser_(gpu, settings, "ao", kRaw, kVisibility, rate_.second) {}
 
     void record(PassContext& context) override {
-        FrameResources& resources = context.resources;
-        vk::CommandBuffer cmd = context.cmd;
         {
             auto scope = context.subScope("trace");
-            const gpu::DescriptorWrites writes =
-                context.frameWrites({&resources.requireTarget("gbuffer.visibility"), &raw_,
-                                     &resources.requireTarget("gbuffer.normal_depth")});
-            trace_.bind(cmd);
-            trace_.pushDescriptors(cmd, writes);
-            trace_.pushConstants(cmd, TraceParameters{glm::uvec4(rate_.first, rate_.second, 0, 0),
-                                                      glm::vec4(radius_, 0.0f, 0.0f, 0.0f)});
-            trace_.dispatch2D(cmd, resources.extent.width, resources.extent.height);
+            trace_.dispatch(context,
+                            TraceParameters{glm::uvec4(rate_.first, rate_.second, 0, 0),
+                                            glm::vec4(radius_, 0.0f, 0.0f, 0.0f)},
+                            context.resources.extent);
         }
-        denoiser_.record(context, raw_, resources.requireTarget("ao.visibility"));
+        denoiser_.record(context);
     }
 
 private:
     std::pair<std::uint32_t, std::uint32_t> rate_;
     float radius_;
-    gpu::ComputePipeline trace_;
+    ComputeStage trace_;
     SignalDenoiser denoiser_;
-    gpu::Texture raw_;
 };
+
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
+    return std::make_unique<AoPass>(gpu, settings);
+}
 
 } // namespace
 
-std::unique_ptr<Pass> createAoPass(gpu::Context& gpu, FrameResources& resources,
-                                   const Settings& settings) {
-    return std::make_unique<AoPass>(gpu, resources, settings);
+PassRegistration aoPass() {
+    return SignalDenoiser::addTo(
+        {"ao",
+         "ambient occlusion, ray traced or screen space",
+         frames::kHybrid,
+         true,
+         {.creates = {{kRaw, kSignalFormat, TargetScale::Full, false,
+                       vk::ImageUsageFlagBits::eStorage,
+                       "traced occlusion before denoising (.w: traced this frame)"},
+                      {kVisibility, kSignalFormat, TargetScale::Full, false,
+                       vk::ImageUsageFlagBits::eStorage, "denoised ambient visibility (.x)"}},
+          .reads = {required("gbuffer.visibility"), required("gbuffer.normal_depth")}},
+         &create,
+         {raysPerPixelSetting("ao.rpp"),
+          {"ao.radius", SettingType::Float, 1.0, 0.01, 1000.0, "occlusion distance, scene units"},
+          choiceSetting("ao.mode", {"raytrace", "ssao"}, 0,
+                        "rays against the BVH or samples of the depth buffer")}});
 }
 
 } // namespace glint

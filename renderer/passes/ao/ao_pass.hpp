@@ -1,13 +1,12 @@
 #pragma once
-// Ambient occlusion: ray traced against the BVH or screen space from the G-buffer depth
-// (`ao.mode`), `ao.rpp` rays per pixel of length `ao.radius`, then denoised (passes/denoise/).
-// Output target "ao.visibility": .x the unoccluded fraction in [0, 1].
+// Ambient occlusion: `ao.rpp` cosine-distributed rays of length `ao.radius` against the BVH, or
+// (`ao.mode=ssao`) the same directions tested against the G-buffer depth, then denoised
+// (passes/denoise/). Output target "ao.visibility": .x unoccluded fraction in [0, 1].
 
 #include "pipeline/pass.hpp"
 
 namespace glint {
 
-std::unique_ptr<Pass> createAoPass(gpu::Context& gpu, FrameResources& resources,
-                                   const Settings& settings);
+PassRegistration aoPass();
 
 } // namespace glint

@@ -1,6 +1,5 @@
 #include "passes/denoise/signal_denoiser.hpp"
 
-#include "gpu/pipelines.hpp"
 #include "passes/denoise/spatial.comp.h"
 #include "passes/denoise/temporal.comp.h"
 
@@ -9,6 +8,7 @@ namespace glint {
 namespace {
 
 constexpr auto kSignalFormat = vk::Format::eR32G32B32A32Sfloat;
+const std::string kNormalDepth = "gbuffer.normal_depth";
 
 struct TemporalParameters {
     float alpha;
@@ -20,80 +20,84 @@ struct SpatialParameters {
     std::uint32_t fillOnly;
 };
 
-std::unique_ptr<gpu::Texture> signalTexture(gpu::Context& gpu, vk::Extent2D extent) {
-    return std::make_unique<gpu::Texture>(gpu, extent, kSignalFormat,
-                                          vk::ImageUsageFlagBits::eStorage);
+std::string accumulatedTarget(const std::string& owner) {
+    return owner + ".denoise.accumulated";
+}
+std::string scratchTarget(const std::string& owner) {
+    return owner + ".denoise.scratch";
 }
 
 } // namespace
 
-struct SignalDenoiser::Pipelines {
-    gpu::ComputePipeline temporal, spatial;
-};
+PassRegistration SignalDenoiser::addTo(PassRegistration pass) {
+    const std::string& owner = pass.name;
+    pass.io = combine(
+        std::move(pass.io),
+        {.creates = {{accumulatedTarget(owner), kSignalFormat, TargetScale::Full, true,
+                      vk::ImageUsageFlagBits::eStorage,
+                      "the denoiser's temporal average (its history)"},
+                     {scratchTarget(owner), kSignalFormat, TargetScale::Full, false,
+                      vk::ImageUsageFlagBits::eStorage, "the denoiser's spatial ping-pong image"}},
+         .reads = {required(kNormalDepth), required(kNormalDepth + kPreviousSuffix),
+                   required("gbuffer.motion")}});
+    pass.settings.insert(pass.settings.end(),
+                         {{owner + ".denoise", SettingType::Bool, 1.0, 0.0, 1.0,
+                           "temporal + spatial denoising of the " + owner + " signal"},
+                          {owner + ".denoise.temporal_alpha", SettingType::Float, 0.1, 0.01, 1.0,
+                           "weight of the new frame in the temporal average (1: no history)"},
+                          {owner + ".denoise.spatial_passes", SettingType::Int, 2.0, 0.0, 4.0,
+                           "edge-aware a-trous filter iterations (0: temporal only)"}});
+    return pass;
+}
 
-SignalDenoiser::SignalDenoiser(gpu::Context& gpu, const FrameResources& resources,
-                               const Settings& settings, const std::string& owner,
+SignalDenoiser::SignalDenoiser(gpu::Context& gpu, const Settings& settings,
+                               const std::string& owner, std::string raw, std::string output,
                                std::uint32_t raysPeriod)
-    : pipelines_(std::make_unique<Pipelines>(
-          Pipelines{gpu::ComputePipeline(gpu, passes_denoise_temporal_comp,
-                                         frameComputeInterface(6, sizeof(TemporalParameters))),
-                    gpu::ComputePipeline(gpu, passes_denoise_spatial_comp,
-                                         frameComputeInterface(3, sizeof(SpatialParameters)))}))
+    : raw_(std::move(raw))
+    , output_(std::move(output))
+    , accumulated_(accumulatedTarget(owner))
+    , scratch_(scratchTarget(owner))
+    , temporal_(gpu, passes_denoise_temporal_comp,
+                {raw_, accumulated_ + kPreviousSuffix, accumulated_, kNormalDepth,
+                 kNormalDepth + kPreviousSuffix, "gbuffer.motion"},
+                {.pushConstantBytes = sizeof(TemporalParameters)})
+    // Iterations bind their own source and destination (dispatchOver).
+    , spatial_(gpu, passes_denoise_spatial_comp, {raw_, output_, kNormalDepth},
+               {.pushConstantBytes = sizeof(SpatialParameters)})
     , enabled_(settings.getBool(owner + ".denoise"))
     , alpha_(settings.getFloat(owner + ".denoise.temporal_alpha"))
     , spatialPasses_(settings.getInt(owner + ".denoise.spatial_passes"))
     // A 5x5 kernel reaches a traced pixel within 2 pixels; sparser patterns need wider taps.
-    , fillStep_(raysPeriod >= 8 ? 2 : 1)
-    , history_(signalTexture(gpu, resources.extent))
-    , accumulated_(signalTexture(gpu, resources.extent))
-    , scratch_(signalTexture(gpu, resources.extent)) {}
+    , fillStep_(raysPeriod >= 8 ? 2 : 1) {}
 
-SignalDenoiser::~SignalDenoiser() = default;
-
-void SignalDenoiser::spatial(PassContext& context, gpu::Texture& source, gpu::Texture& destination,
-                             int step, bool fillOnly) {
-    vk::CommandBuffer cmd = context.cmd;
-    const gpu::DescriptorWrites writes = context.frameWrites(
-        {&source, &destination, &context.resources.requireTarget("gbuffer.normal_depth")});
-    pipelines_->spatial.bind(cmd);
-    pipelines_->spatial.pushDescriptors(cmd, writes);
-    pipelines_->spatial.pushConstants(cmd, SpatialParameters{step, fillOnly ? 1u : 0u});
-    pipelines_->spatial.dispatch2D(cmd, context.resources.extent.width,
-                                   context.resources.extent.height);
+void SignalDenoiser::spatial(PassContext& context, const std::string& source,
+                             const std::string& destination, int step, bool fillOnly) const {
+    spatial_.dispatchOver(context, {source, destination, kNormalDepth},
+                          SpatialParameters{step, fillOnly ? 1u : 0u}, context.resources.extent);
 }
 
-void SignalDenoiser::record(PassContext& context, gpu::Texture& raw, gpu::Texture& output) {
+void SignalDenoiser::record(PassContext& context) const {
     if (!enabled_) {
         auto scope = context.subScope("fill");
-        spatial(context, raw, output, fillStep_, true);
+        spatial(context, raw_, output_, fillStep_, true);
         return;
     }
     {
         auto scope = context.subScope("temporal");
-        std::swap(history_, accumulated_); // last frame's accumulation becomes the history
-        vk::CommandBuffer cmd = context.cmd;
-        FrameResources& resources = context.resources;
-        const gpu::DescriptorWrites writes =
-            context.frameWrites({&raw, history_.get(), accumulated_.get(),
-                                 &resources.requireTarget("gbuffer.normal_depth"),
-                                 &resources.requireTarget("gbuffer.normal_depth.previous"),
-                                 &resources.requireTarget("gbuffer.motion")});
-        pipelines_->temporal.bind(cmd);
-        pipelines_->temporal.pushDescriptors(cmd, writes);
-        pipelines_->temporal.pushConstants(
-            cmd, TemporalParameters{alpha_, context.frameIndex > 0 ? 1u : 0u});
-        pipelines_->temporal.dispatch2D(cmd, resources.extent.width, resources.extent.height);
+        temporal_.dispatch(context,
+                           TemporalParameters{alpha_, context.historyValid(accumulated_) ? 1u : 0u},
+                           context.resources.extent);
     }
     auto scope = context.subScope("spatial");
     if (spatialPasses_ == 0) {
-        spatial(context, *accumulated_, output, fillStep_, true);
+        spatial(context, accumulated_, output_, fillStep_, true);
         return;
     }
     // Ping-pong between output and scratch so the last iteration lands in output.
-    gpu::Texture* source = accumulated_.get();
+    std::string source = accumulated_;
     for (int i = 0; i < spatialPasses_; ++i) {
-        gpu::Texture* destination = (spatialPasses_ - 1 - i) % 2 == 0 ? &output : scratch_.get();
-        spatial(context, *source, *destination, 1 << i, false);
+        const std::string& destination = (spatialPasses_ - 1 - i) % 2 == 0 ? output_ : scratch_;
+        spatial(context, source, destination, 1 << i, false);
         source = destination;
     }
 }

@@ -5,32 +5,36 @@
 // `<owner>.denoise.*`. With `<owner>.denoise=0` it only fills the pixels that traced no ray this
 // frame (fractional rays per pixel) from their neighbours.
 
-#include "pipeline/pass.hpp"
+#include "pipeline/compute_stage.hpp"
 
 namespace glint {
 
 class SignalDenoiser {
 public:
+    // Denoises target `raw` (.w: 1 where traced this frame) into target `output`.
     // `raysPeriod`: how many pixels share one ray (1 when every pixel traces).
-    SignalDenoiser(gpu::Context& gpu, const FrameResources& resources, const Settings& settings,
-                   const std::string& owner, std::uint32_t raysPeriod);
-    ~SignalDenoiser();
+    SignalDenoiser(gpu::Context& gpu, const Settings& settings, const std::string& owner,
+                   std::string raw, std::string output, std::uint32_t raysPeriod);
 
-    // Reads `raw` (.w: 1 where traced this frame) and writes `output`, opening sub-scopes
-    // "temporal" and "spatial".
-    void record(PassContext& context, gpu::Texture& raw, gpu::Texture& output);
+    // Opens sub-scopes "temporal" and "spatial" (or "fill").
+    void record(PassContext& context) const;
+
+    // The registration of a pass that records a denoiser, with what the denoiser adds: the
+    // targets it creates (its history `<owner>.denoise.accumulated` and a scratch image) and
+    // reads (the G-buffer's normals, depth and motion), and the keys `<owner>.denoise`,
+    // `.temporal_alpha`, `.spatial_passes`.
+    static PassRegistration addTo(PassRegistration owner);
 
 private:
-    struct Pipelines;
-    void spatial(PassContext& context, gpu::Texture& source, gpu::Texture& destination, int step,
-                 bool fillOnly);
+    void spatial(PassContext& context, const std::string& source, const std::string& destination,
+                 int step, bool fillOnly) const;
 
-    std::unique_ptr<Pipelines> pipelines_;
+    std::string raw_, output_, accumulated_, scratch_;
+    ComputeStage temporal_, spatial_;
     bool enabled_;
     float alpha_;
     int spatialPasses_;
     int fillStep_;
-    std::unique_ptr<gpu::Texture> history_, accumulated_, scratch_;
 };
 
 } // namespace glint

@@ -1,9 +1,9 @@
 #include "passes/gbuffer/gbuffer_pass.hpp"
 
-#include "gpu/pipelines.hpp"
 #include "passes/gbuffer/gbuffer.frag.h"
 #include "passes/gbuffer/gbuffer.vert.h"
 #include "passes/gbuffer/gbuffer_resolve.comp.h"
+#include "pipeline/compute_stage.hpp"
 #include "pipeline/gpu_scene.hpp"
 
 namespace glint {
@@ -16,79 +16,64 @@ constexpr auto kAttributeFormat = vk::Format::eR32G32B32A32Sfloat;
 
 class GBufferPass : public Pass {
 public:
-    GBufferPass(gpu::Context& gpu, FrameResources& resources)
+    GBufferPass(gpu::Context& gpu, const FrameResources& resources)
         : raster_(gpu, passes_gbuffer_gbuffer_vert, passes_gbuffer_gbuffer_frag,
                   {.bindings = FrameResources::frameBindingTypes()},
                   {.colors = {kVisibilityFormat}, .depth = kDepthFormat},
                   {.depthTest = true, .depthWrite = true})
-        , resolve_(gpu, passes_gbuffer_gbuffer_resolve_comp, frameComputeInterface(4))
+        , resolve_(
+              gpu, passes_gbuffer_gbuffer_resolve_comp,
+              {"gbuffer.visibility", "gbuffer.normal_depth", "gbuffer.geometry", "gbuffer.motion"})
         , depth_(gpu, resources.extent, kDepthFormat,
-                 vk::ImageUsageFlagBits::eDepthStencilAttachment) {
-        using U = vk::ImageUsageFlagBits;
-        resources.createTarget(gpu, "gbuffer.visibility", kVisibilityFormat,
-                               U::eColorAttachment | U::eStorage);
-        for (const char* name : {"gbuffer.normal_depth", "gbuffer.normal_depth.previous",
-                                 "gbuffer.geometry", "gbuffer.motion"})
-            resources.createTarget(gpu, name, kAttributeFormat);
-    }
+                 vk::ImageUsageFlagBits::eDepthStencilAttachment) {}
 
     void record(PassContext& context) override {
-        FrameResources& resources = context.resources;
-        std::swap(resources.targets["gbuffer.normal_depth"],
-                  resources.targets["gbuffer.normal_depth.previous"]);
         {
             auto scope = context.subScope("raster");
-            rasterize(context);
+            vk::CommandBuffer cmd = context.cmd;
+            beginRaster(cmd, context.target("gbuffer.visibility"),
+                        vk::ClearColorValue(std::array<std::uint32_t, 4>{0, 0, 0, 0}), &depth_);
+            bindSceneRaster(cmd, raster_, context.resources);
+            cmd.draw(3 * context.resources.scene->triangleCount(), 1, 0, 0);
+            cmd.endRendering();
         }
         auto scope = context.subScope("resolve");
-        const gpu::DescriptorWrites writes =
-            context.frameWrites({&resources.requireTarget("gbuffer.visibility"),
-                                 &resources.requireTarget("gbuffer.normal_depth"),
-                                 &resources.requireTarget("gbuffer.geometry"),
-                                 &resources.requireTarget("gbuffer.motion")});
-        resolve_.bind(context.cmd);
-        resolve_.pushDescriptors(context.cmd, writes);
-        resolve_.dispatch2D(context.cmd, resources.extent.width, resources.extent.height);
+        resolve_.dispatch(context, context.resources.extent);
     }
 
 private:
-    void rasterize(PassContext& context) {
-        FrameResources& resources = context.resources;
-        vk::CommandBuffer cmd = context.cmd;
-        gpu::Texture& visibility = resources.requireTarget("gbuffer.visibility");
-        visibility.transition(cmd, gpu::states::colorAttachment());
-        depth_.transition(cmd, gpu::states::depthAttachment());
-        const vk::RenderingAttachmentInfo color(
-            visibility.view(), vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
-            vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore,
-            vk::ClearValue(vk::ClearColorValue(std::array<std::uint32_t, 4>{0, 0, 0, 0})));
-        const vk::RenderingAttachmentInfo depth(
-            depth_.view(), vk::ImageLayout::eDepthAttachmentOptimal, {}, {}, {},
-            vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
-            vk::ClearValue(vk::ClearDepthStencilValue(1.0f, 0)));
-        const vk::Extent2D extent = resources.extent;
-        cmd.beginRendering(vk::RenderingInfo({}, vk::Rect2D({0, 0}, extent), 1, 0, color, &depth));
-        cmd.setViewport(
-            0, vk::Viewport(0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f));
-        cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
-        raster_.bind(cmd);
-        gpu::DescriptorWrites writes;
-        resources.bindFrame(writes);
-        raster_.pushDescriptors(cmd, writes);
-        cmd.draw(3 * resources.scene->triangleCount(), 1, 0, 0);
-        cmd.endRendering();
-    }
-
     gpu::GraphicsPipeline raster_;
-    gpu::ComputePipeline resolve_;
+    ComputeStage resolve_;
     gpu::Texture depth_;
 };
 
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources& resources, const Settings&) {
+    return std::make_unique<GBufferPass>(gpu, resources);
+}
+
 } // namespace
 
-std::unique_ptr<Pass> createGBufferPass(gpu::Context& gpu, FrameResources& resources,
-                                        const Settings&) {
-    return std::make_unique<GBufferPass>(gpu, resources);
+PassRegistration gbufferPass() {
+    using U = vk::ImageUsageFlagBits;
+    const auto attribute = [](const char* name, bool history, const char* description) {
+        return TargetDeclaration{name,    kAttributeFormat, TargetScale::Full,
+                                 history, U::eStorage,      description};
+    };
+    return {"gbuffer",
+            "raster G-buffer: visibility, normals, depth, motion vectors",
+            frames::kHybrid,
+            false,
+            {.creates = {{"gbuffer.visibility", kVisibilityFormat, TargetScale::Full, false,
+                          U::eColorAttachment | U::eStorage,
+                          "triangle + 1 and barycentrics under each pixel (0: sky)"},
+                         attribute("gbuffer.normal_depth", true,
+                                   "shading normal (xyz) and view depth (w)"),
+                         attribute("gbuffer.geometry", false,
+                                   "geometric normal (xyz), 1 on a surface (w)"),
+                         attribute("gbuffer.motion", false,
+                                   "offset to the previous frame, pixels (xy); its depth (z)")},
+             .reads = {}},
+            &create};
 }
 
 } // namespace glint

@@ -10,7 +10,6 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createGBufferPass(gpu::Context& gpu, FrameResources& resources,
-                                        const Settings& settings);
+PassRegistration gbufferPass();
 
 } // namespace glint

@@ -10,17 +10,13 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "shading/hybrid_lighting.glsl"
 
 layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+// Optional: white 1x1 images when the shadows or AO pass is off (read clamped).
 layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D shadows;
 layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D occlusion;
-layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D motion;
-layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform writeonly image2D hdrColor;
-
-layout(constant_id = 0) const uint kHasShadows = 0u;
-layout(constant_id = 1) const uint kHasAo = 0u;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform writeonly image2D hdrColor;
 
 layout(push_constant) uniform Parameters {
-    uvec4 samples; // x: area-light samples, y: sky samples, z: view (0 final, 1 sun visibility,
-                   // 2 area visibility, 3 ao, 4 shading normal, 5 motion)
+    uvec4 samples; // x: area-light samples, y: sky samples
 } parameters;
 
 const uint kLightingStream = 0x68e31da4u;
@@ -32,26 +28,13 @@ void main() {
     uvec4 visibility = imageLoad(visibilityTarget, pixel);
     vec3 direction = gbufferViewDirection(pixel);
     SceneLights lights = sceneLights;
-    vec4 shadow = kHasShadows == 1u ? imageLoad(shadows, pixel) : vec4(1.0);
-    float ao = kHasAo == 1u ? imageLoad(occlusion, pixel).x : 1.0;
-    uint view = parameters.samples.z;
-    if (view == 1u || view == 2u || view == 3u) {
-        imageStore(hdrColor, pixel, vec4(vec3(view == 1u ? shadow.x : (view == 2u ? shadow.y : ao)), 1.0));
-        return;
-    }
-    if (view == 5u) {
-        imageStore(hdrColor, pixel, vec4(imageLoad(motion, pixel).xy, 0.0, 1.0));
-        return;
-    }
+    vec4 shadow = GLINT_LOAD_CLAMPED(shadows, pixel);
+    float ao = GLINT_LOAD_CLAMPED(occlusion, pixel).x;
     if (gbufferIsSky(visibility)) {
-        imageStore(hdrColor, pixel, vec4(view == 4u ? vec3(0.0) : escapedRadiance(lights, direction), 1.0));
+        imageStore(hdrColor, pixel, vec4(escapedRadiance(lights, direction), 1.0));
         return;
     }
     Surface s = gbufferSurface(visibility, pixel);
-    if (view == 4u) {
-        imageStore(hdrColor, pixel, vec4(s.normal, 1.0));
-        return;
-    }
     vec3 wo = -direction;
     Rng rng = makeRng(uint(pixel.y * frameSize().x + pixel.x), frame.frame.x,
                       frame.frame.y ^ kLightingStream);

@@ -1,6 +1,7 @@
 #include "passes/lighting/lighting_pass.hpp"
 
 #include "passes/lighting/lighting.comp.h"
+#include "pipeline/compute_stage.hpp"
 
 namespace glint {
 
@@ -8,45 +9,43 @@ namespace {
 
 class LightingPass : public Pass {
 public:
-    LightingPass(gpu::Context& gpu, FrameResources& resources, const Settings& settings)
-        : hasShadows_(resources.target("shadows.visibility") != nullptr)
-        , hasAo_(resources.target("ao.visibility") != nullptr)
-        , pipeline_(gpu, passes_lighting_lighting_comp,
-                    frameComputeInterface(5, sizeof(glm::uvec4),
-                                          {hasShadows_ ? 1u : 0u, hasAo_ ? 1u : 0u}))
-        , placeholder_(gpu, {1, 1}, vk::Format::eR32G32B32A32Sfloat,
-                       vk::ImageUsageFlagBits::eStorage)
+    LightingPass(gpu::Context& gpu, const Settings& settings)
+        : stage_(gpu, passes_lighting_lighting_comp,
+                 {"gbuffer.visibility", "shadows.visibility", "ao.visibility", kColorTarget},
+                 {.pushConstantBytes = sizeof(glm::uvec4)})
         , samples_(static_cast<std::uint32_t>(settings.getInt("lighting.area_samples")),
-                   static_cast<std::uint32_t>(settings.getInt("lighting.sky_samples")),
-                   static_cast<std::uint32_t>(settings.get("lighting.view")), 0u) {}
+                   static_cast<std::uint32_t>(settings.getInt("lighting.sky_samples")), 0u, 0u) {}
 
     void record(PassContext& context) override {
-        FrameResources& resources = context.resources;
-        // An input whose pass is off is bound to a placeholder the shader never reads.
-        gpu::Texture* shadows =
-            hasShadows_ ? &resources.requireTarget("shadows.visibility") : &placeholder_;
-        gpu::Texture* ao = hasAo_ ? &resources.requireTarget("ao.visibility") : &placeholder_;
-        const gpu::DescriptorWrites writes =
-            context.frameWrites({&resources.requireTarget("gbuffer.visibility"), shadows, ao,
-                                 &resources.requireTarget("gbuffer.motion"), &resources.hdrColor});
-        pipeline_.bind(context.cmd);
-        pipeline_.pushDescriptors(context.cmd, writes);
-        pipeline_.pushConstants(context.cmd, samples_);
-        pipeline_.dispatch2D(context.cmd, resources.extent.width, resources.extent.height);
+        stage_.dispatch(context, samples_, context.resources.extent);
     }
 
 private:
-    bool hasShadows_, hasAo_;
-    gpu::ComputePipeline pipeline_;
-    gpu::Texture placeholder_;
+    ComputeStage stage_;
     glm::uvec4 samples_;
 };
 
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
+    return std::make_unique<LightingPass>(gpu, settings);
+}
+
 } // namespace
 
-std::unique_ptr<Pass> createLightingPass(gpu::Context& gpu, FrameResources& resources,
-                                         const Settings& settings) {
-    return std::make_unique<LightingPass>(gpu, resources, settings);
+PassRegistration lightingPass() {
+    return {
+        "lighting",
+        "direct lighting of the layered materials: sun, area lights, sky, emission",
+        frames::kHybrid,
+        false,
+        {.creates = {},
+         .reads = {required("gbuffer.visibility"), optional("shadows.visibility", Fallback::White),
+                   optional("ao.visibility", Fallback::White)},
+         .modifies = {kColorTarget}},
+        &create,
+        {{"lighting.area_samples", SettingType::Int, 1.0, 0.0, 64.0,
+          "area-light samples per pixel for the unshadowed estimate"},
+         {"lighting.sky_samples", SettingType::Int, 1.0, 0.0, 64.0,
+          "BSDF samples of the sky per pixel (its visibility is the AO)"}}};
 }
 
 } // namespace glint

@@ -33,32 +33,34 @@ public:
                         gpu::MemoryUse::DeviceLocal)
         , samplesPerFrame_(static_cast<std::uint32_t>(settings.getInt("pathtrace.spp_per_frame")))
         , maxDepth_(static_cast<std::uint32_t>(settings.getInt("pathtrace.max_depth")))
-        , seed_(static_cast<std::uint32_t>(settings.get("seed"))) {
-        gpu.submitAndWait([&](vk::CommandBuffer cmd) {
-            cmd.fillBuffer(accumulation_.handle(), 0, VK_WHOLE_SIZE, 0);
-        });
-    }
+        , seed_(static_cast<std::uint32_t>(settings.get("seed"))) {}
 
     void record(PassContext& context) override {
         const CameraView& camera = context.resources.camera;
         vk::CommandBuffer cmd = context.cmd;
-        // The previous frame's accumulation must be complete before this one reads it.
+        // The accumulation restarts with the frame's history (first frame, camera cut, resize).
+        const std::uint64_t frames = context.resources.targets.framesSinceReset();
+        if (frames == 0)
+            cmd.fillBuffer(accumulation_.handle(), 0, VK_WHOLE_SIZE, 0);
+        // The previous frame's accumulation (or the clear) must be complete before this one
+        // reads it.
         const vk::MemoryBarrier2 accumulate(
             vk::PipelineStageFlagBits2::eAllCommands, vk::AccessFlagBits2::eMemoryWrite,
             vk::PipelineStageFlagBits2::eComputeShader,
             vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
         cmd.pipelineBarrier2(vk::DependencyInfo({}, accumulate));
-        context.resources.hdrColor.transition(cmd, gpu::states::computeWrite());
+        gpu::Texture& color = context.target(kColorTarget);
+        color.transition(cmd, gpu::states::computeWrite());
         const Parameters parameters{
             glm::vec4(camera.position, 0.0f), glm::vec4(camera.forward, 0.0f),
             glm::vec4(camera.right * camera.tanHalfFov * camera.aspect, 0.0f),
             glm::vec4(camera.up * camera.tanHalfFov, 0.0f),
-            glm::uvec4(static_cast<std::uint32_t>(context.frameIndex) * samplesPerFrame_,
-                       samplesPerFrame_, seed_, maxDepth_)};
+            glm::uvec4(static_cast<std::uint32_t>(frames) * samplesPerFrame_, samplesPerFrame_,
+                       seed_, maxDepth_)};
         gpu::DescriptorWrites writes;
         context.resources.scene->bind(writes, 0);
         writes.storageBuffer(GpuScene::kBindingCount, accumulation_.handle())
-            .storageImage(GpuScene::kBindingCount + 1, context.resources.hdrColor.view());
+            .storageImage(GpuScene::kBindingCount + 1, color.view());
         pipeline_.bind(cmd);
         pipeline_.pushDescriptors(cmd, writes);
         pipeline_.pushConstants(cmd, parameters);
@@ -92,11 +94,24 @@ private:
     std::uint32_t seed_;
 };
 
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources& resources,
+                             const Settings& settings) {
+    return std::make_unique<PathTracePass>(gpu, resources, settings);
+}
+
 } // namespace
 
-std::unique_ptr<Pass> createPathTracePass(gpu::Context& gpu, FrameResources& resources,
-                                          const Settings& settings) {
-    return std::make_unique<PathTracePass>(gpu, resources, settings);
+PassRegistration pathtracePass() {
+    return {"pathtrace",
+            "progressive GPU path tracer (compute)",
+            frames::kPathTrace,
+            false,
+            {.creates = {}, .reads = {}, .modifies = {kColorTarget}},
+            &create,
+            {{"pathtrace.spp_per_frame", SettingType::Int, 1.0, 1.0, 256.0,
+              "samples per pixel added each frame"},
+             {"pathtrace.max_depth", SettingType::Int, 64.0, 1.0, 256.0,
+              "most path vertices (Russian roulette ends most paths sooner)"}}};
 }
 
 } // namespace glint

@@ -8,7 +8,6 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createPathTracePass(gpu::Context& gpu, FrameResources& resources,
-                                          const Settings& settings);
+PassRegistration pathtracePass();
 
 } // namespace glint

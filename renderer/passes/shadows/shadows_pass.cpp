@@ -1,14 +1,12 @@
 #include "passes/shadows/shadows_pass.hpp"
 
-#include "core/error.hpp"
-#include "gpu/pipelines.hpp"
+#include "passes/common/ray_rate.hpp"
 #include "passes/denoise/signal_denoiser.hpp"
 #include "passes/shadows/shadow_map.frag.h"
 #include "passes/shadows/shadow_map.vert.h"
 #include "passes/shadows/shadows_trace.comp.h"
 #include "pipeline/gpu_scene.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace glint {
@@ -73,27 +71,10 @@ public:
 
     gpu::Texture& render(PassContext& context, const SunView& sun) {
         vk::CommandBuffer cmd = context.cmd;
-        map_.transition(cmd, gpu::states::colorAttachment());
-        depth_.transition(cmd, gpu::states::depthAttachment());
         // Cleared to "nothing in the way": the far side of the scene's sphere.
         const float far = 2.0f * sun.direction.w;
-        const vk::RenderingAttachmentInfo color(
-            map_.view(), vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
-            vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore,
-            vk::ClearValue(vk::ClearColorValue(std::array<float, 4>{far, 0, 0, 0})));
-        const vk::RenderingAttachmentInfo depth(
-            depth_.view(), vk::ImageLayout::eDepthAttachmentOptimal, {}, {}, {},
-            vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
-            vk::ClearValue(vk::ClearDepthStencilValue(1.0f, 0)));
-        const vk::Extent2D extent = map_.extent();
-        cmd.beginRendering(vk::RenderingInfo({}, vk::Rect2D({0, 0}, extent), 1, 0, color, &depth));
-        cmd.setViewport(
-            0, vk::Viewport(0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f));
-        cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
-        pipeline_.bind(cmd);
-        gpu::DescriptorWrites writes;
-        context.resources.bindFrame(writes);
-        pipeline_.pushDescriptors(cmd, writes);
+        beginRaster(cmd, map_, vk::ClearColorValue(std::array<float, 4>{far, 0, 0, 0}), &depth_);
+        bindSceneRaster(cmd, pipeline_, context.resources);
         pipeline_.pushConstants(cmd, sun);
         cmd.draw(3 * context.resources.scene->triangleCount(), 1, 0, 0);
         cmd.endRendering();
@@ -105,15 +86,19 @@ private:
     gpu::Texture map_, depth_;
 };
 
+const std::string kRaw = "shadows.raw";
+const std::string kVisibility = "shadows.visibility";
+
 class ShadowsPass : public Pass {
 public:
-    ShadowsPass(gpu::Context& gpu, FrameResources& resources, const Settings& settings)
+    ShadowsPass(gpu::Context& gpu, const Settings& settings)
         : rate_(rayRate(settings, "shadows.rpp"))
         , rasterSun_(settings.getChoice("shadows.mode") == "raster")
-        , trace_(gpu, passes_shadows_shadows_trace_comp,
-                 frameComputeInterface(3, sizeof(TraceParameters), {rasterSun_ ? 1u : 0u}))
-        , denoiser_(gpu, resources, settings, "shadows", rate_.second)
-        , raw_(gpu, resources.extent, kSignalFormat, vk::ImageUsageFlagBits::eStorage)
+        , trace_(gpu, passes_shadows_shadows_trace_comp, {"gbuffer.visibility", kRaw},
+                 {.pushConstantBytes = sizeof(TraceParameters),
+                  .specialization = {rasterSun_ ? 1u : 0u},
+                  .ownImages = 1})
+        , denoiser_(gpu, settings, "shadows", kRaw, kVisibility, rate_.second)
         , mapDistance_(settings.getFloat("shadows.map_distance")) {
         if (rasterSun_)
             shadowMap_ = std::make_unique<SunShadowMap>(
@@ -121,12 +106,10 @@ public:
         else // the trace shader's map binding still needs an image
             placeholder_ = std::make_unique<gpu::Texture>(gpu, vk::Extent2D(1, 1), kMapFormat,
                                                           vk::ImageUsageFlagBits::eStorage);
-        resources.createTarget(gpu, "shadows.visibility", kSignalFormat);
     }
 
     void record(PassContext& context) override {
         FrameResources& resources = context.resources;
-        vk::CommandBuffer cmd = context.cmd;
         // Refitted every frame: the camera may move.
         const SunView sun = sunView(*resources.scene, resources.camera, mapDistance_);
         gpu::Texture* map = placeholder_.get();
@@ -136,44 +119,50 @@ public:
         }
         {
             auto scope = context.subScope("trace");
-            const gpu::DescriptorWrites writes =
-                context.frameWrites({&resources.requireTarget("gbuffer.visibility"), &raw_, map});
-            trace_.bind(cmd);
-            trace_.pushDescriptors(cmd, writes);
-            trace_.pushConstants(cmd,
-                                 TraceParameters{glm::uvec4(rate_.first, rate_.second, 0, 0), sun});
-            trace_.dispatch2D(cmd, resources.extent.width, resources.extent.height);
+            trace_.dispatch(context,
+                            TraceParameters{glm::uvec4(rate_.first, rate_.second, 0, 0), sun},
+                            resources.extent, {map});
         }
-        denoiser_.record(context, raw_, resources.requireTarget("shadows.visibility"));
+        denoiser_.record(context);
     }
 
 private:
     std::pair<std::uint32_t, std::uint32_t> rate_;
     bool rasterSun_;
-    gpu::ComputePipeline trace_;
+    ComputeStage trace_;
     SignalDenoiser denoiser_;
-    gpu::Texture raw_;
     float mapDistance_;
     std::unique_ptr<SunShadowMap> shadowMap_;
     std::unique_ptr<gpu::Texture> placeholder_;
 };
 
-} // namespace
-
-std::pair<std::uint32_t, std::uint32_t> rayRate(const Settings& settings, const std::string& key) {
-    const double rpp = settings.get(key);
-    if (rpp >= 1.0 && std::floor(rpp) == rpp)
-        return {static_cast<std::uint32_t>(rpp), 1u};
-    for (std::uint32_t period : {2u, 4u, 8u, 16u})
-        if (rpp == 1.0 / period)
-            return {1u, period};
-    throw InputError("setting '" + key + "': " + std::to_string(rpp) +
-                     " rays per pixel is neither a whole number nor 1/2, 1/4, 1/8 or 1/16");
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
+    return std::make_unique<ShadowsPass>(gpu, settings);
 }
 
-std::unique_ptr<Pass> createShadowsPass(gpu::Context& gpu, FrameResources& resources,
-                                        const Settings& settings) {
-    return std::make_unique<ShadowsPass>(gpu, resources, settings);
+} // namespace
+
+PassRegistration shadowsPass() {
+    return SignalDenoiser::addTo(
+        {"shadows",
+         "soft shadows from the sun and area lights, ray traced or shadow-mapped",
+         frames::kHybrid,
+         true,
+         {.creates = {{kRaw, kSignalFormat, TargetScale::Full, false,
+                       vk::ImageUsageFlagBits::eStorage,
+                       "traced visibility before denoising (.w: traced this frame)"},
+                      {kVisibility, kSignalFormat, TargetScale::Full, false,
+                       vk::ImageUsageFlagBits::eStorage,
+                       "denoised visibility: .x sun, .y area lights"}},
+          .reads = {required("gbuffer.visibility")}},
+         &create,
+         {raysPerPixelSetting("shadows.rpp"),
+          choiceSetting("shadows.mode", {"raytrace", "raster"}, 0,
+                        "sun shadows by rays or by a shadow map (area lights always by rays)"),
+          {"shadows.map_size", SettingType::Int, 2048.0, 256.0, 8192.0,
+           "shadow map resolution (raster mode)"},
+          {"shadows.map_distance", SettingType::Float, 30.0, 0.1, 1e6,
+           "view distance the shadow map covers (raster mode); beyond it the sun is unshadowed"}}});
 }
 
 } // namespace glint

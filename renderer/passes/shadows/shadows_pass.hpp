@@ -8,12 +8,6 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createShadowsPass(gpu::Context& gpu, FrameResources& resources,
-                                        const Settings& settings);
-
-// Rays per pixel as (rays each traced pixel shoots, pixels that share them): 2 -> (2, 1),
-// 0.25 -> (1, 4). Throws InputError naming `key` for rates that are not 1..16 integers or
-// 1/2, 1/4, 1/8, 1/16.
-std::pair<std::uint32_t, std::uint32_t> rayRate(const Settings& settings, const std::string& key);
+PassRegistration shadowsPass();
 
 } // namespace glint

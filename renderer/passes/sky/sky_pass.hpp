@@ -6,7 +6,6 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createSkyPass(gpu::Context& gpu, FrameResources& resources,
-                                    const Settings& settings);
+PassRegistration skyPass();
 
 } // namespace glint

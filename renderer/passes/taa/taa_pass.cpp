@@ -1,10 +1,13 @@
 #include "passes/taa/taa_pass.hpp"
 
 #include "passes/taa/taa.comp.h"
+#include "pipeline/compute_stage.hpp"
 
 namespace glint {
 
 namespace {
+
+const std::string kResolved = "taa.resolved";
 
 struct TaaParameters {
     float alpha;
@@ -14,53 +17,60 @@ struct TaaParameters {
 
 class TaaPass : public Pass {
 public:
-    TaaPass(gpu::Context& gpu, FrameResources& resources, const Settings& settings)
-        : pipeline_(gpu, passes_taa_taa_comp, frameComputeInterface(6, sizeof(TaaParameters)))
+    TaaPass(gpu::Context& gpu, const Settings& settings)
+        : stage_(gpu, passes_taa_taa_comp,
+                 {kColorTarget, kResolved + kPreviousSuffix, kResolved, "gbuffer.motion",
+                  "gbuffer.normal_depth", std::string("gbuffer.normal_depth") + kPreviousSuffix},
+                 {.pushConstantBytes = sizeof(TaaParameters)})
         , alpha_(settings.getFloat("taa.alpha"))
-        , gamma_(settings.getFloat("taa.clip_gamma")) {
-        using U = vk::ImageUsageFlagBits;
-        for (auto* history : {&history_, &resolved_})
-            *history = std::make_unique<gpu::Texture>(gpu, resources.extent, kFormat,
-                                                      U::eStorage | U::eTransferSrc);
-    }
+        , gamma_(settings.getFloat("taa.clip_gamma")) {}
 
     void record(PassContext& context) override {
-        FrameResources& resources = context.resources;
         vk::CommandBuffer cmd = context.cmd;
-        std::swap(history_, resolved_);
-        const gpu::DescriptorWrites writes =
-            context.frameWrites({&resources.hdrColor, history_.get(), resolved_.get(),
-                                 &resources.requireTarget("gbuffer.motion"),
-                                 &resources.requireTarget("gbuffer.normal_depth"),
-                                 &resources.requireTarget("gbuffer.normal_depth.previous")});
-        pipeline_.bind(cmd);
-        pipeline_.pushDescriptors(cmd, writes);
-        pipeline_.pushConstants(cmd,
-                                TaaParameters{alpha_, gamma_, context.frameIndex > 0 ? 1u : 0u});
-        pipeline_.dispatch2D(cmd, resources.extent.width, resources.extent.height);
+        const vk::Extent2D extent = context.resources.extent;
+        stage_.dispatch(context,
+                        TaaParameters{alpha_, gamma_, context.historyValid(kResolved) ? 1u : 0u},
+                        extent);
         // The resolved image is the frame's colour from here on.
-        resolved_->transition(cmd, gpu::states::transferSource());
-        resources.hdrColor.transition(cmd, gpu::states::transferDestination());
+        gpu::Texture& resolved = context.target(kResolved);
+        gpu::Texture& color = context.target(kColorTarget);
+        resolved.transition(cmd, gpu::states::transferSource());
+        color.transition(cmd, gpu::states::transferDestination());
         const vk::ImageCopy region(
             vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1), {0, 0, 0},
             vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1), {0, 0, 0},
-            vk::Extent3D(resources.extent.width, resources.extent.height, 1));
-        cmd.copyImage(resolved_->image(), vk::ImageLayout::eTransferSrcOptimal,
-                      resources.hdrColor.image(), vk::ImageLayout::eTransferDstOptimal, region);
+            vk::Extent3D(extent.width, extent.height, 1));
+        cmd.copyImage(resolved.image(), vk::ImageLayout::eTransferSrcOptimal, color.image(),
+                      vk::ImageLayout::eTransferDstOptimal, region);
     }
 
 private:
-    static constexpr auto kFormat = vk::Format::eR32G32B32A32Sfloat;
-    gpu::ComputePipeline pipeline_;
+    ComputeStage stage_;
     float alpha_, gamma_;
-    std::unique_ptr<gpu::Texture> history_, resolved_;
 };
+
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
+    return std::make_unique<TaaPass>(gpu, settings);
+}
 
 } // namespace
 
-std::unique_ptr<Pass> createTaaPass(gpu::Context& gpu, FrameResources& resources,
-                                    const Settings& settings) {
-    return std::make_unique<TaaPass>(gpu, resources, settings);
+PassRegistration taaPass() {
+    return {"taa",
+            "temporal anti-aliasing: jitter, reprojection, YCoCg variance clipping",
+            frames::kHybrid,
+            true,
+            {.creates = {{kResolved, vk::Format::eR32G32B32A32Sfloat, TargetScale::Full, true,
+                          vk::ImageUsageFlagBits::eStorage, "the anti-aliased colour (history)"}},
+             .reads = {required(kColorTarget), required("gbuffer.motion"),
+                       required("gbuffer.normal_depth"),
+                       required(std::string("gbuffer.normal_depth") + kPreviousSuffix)},
+             .modifies = {kColorTarget}},
+            &create,
+            {{"taa.alpha", SettingType::Float, 0.1, 0.01, 1.0,
+              "weight of the new frame in the history"},
+             {"taa.clip_gamma", SettingType::Float, 1.0, 0.25, 4.0,
+              "half-width of the colour clip box, in standard deviations"}}};
 }
 
 } // namespace glint

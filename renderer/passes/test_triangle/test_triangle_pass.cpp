@@ -1,8 +1,8 @@
 #include "passes/test_triangle/test_triangle_pass.hpp"
 
-#include "gpu/pipelines.hpp"
 #include "passes/test_triangle/test_triangle.frag.h"
 #include "passes/test_triangle/test_triangle.vert.h"
+#include "pipeline/compute_stage.hpp"
 
 namespace glint {
 
@@ -17,23 +17,14 @@ static_assert(sizeof(TriangleConstants) == 48, "must match the push-constant blo
 
 class TestTrianglePass : public Pass {
 public:
-    TestTrianglePass(gpu::Context& gpu, const FrameResources& resources)
+    explicit TestTrianglePass(gpu::Context& gpu)
         : pipeline_(gpu, passes_test_triangle_test_triangle_vert,
                     passes_test_triangle_test_triangle_frag,
                     {.pushConstantBytes = sizeof(TriangleConstants)},
-                    {.colors = {resources.hdrColor.format()}}) {}
+                    {.colors = {colorTargetDeclaration().format}}) {}
 
     void record(PassContext& context) override {
-        gpu::Texture& target = context.resources.hdrColor;
-        const vk::Extent2D extent = context.resources.extent;
-        target.transition(context.cmd, gpu::states::colorAttachment());
-        const vk::RenderingAttachmentInfo color(
-            target.view(), vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
-            vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore);
-        context.cmd.beginRendering(vk::RenderingInfo({}, vk::Rect2D({0, 0}, extent), 1, 0, color));
-        context.cmd.setViewport(
-            0, vk::Viewport(0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f));
-        context.cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
+        beginRaster(context.cmd, context.target(kColorTarget), std::nullopt);
         pipeline_.bind(context.cmd);
         const auto& v = kTestTriangle.vertices;
         const auto& r = kTestTriangle.radiance;
@@ -48,11 +39,19 @@ private:
     gpu::GraphicsPipeline pipeline_;
 };
 
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings&) {
+    return std::make_unique<TestTrianglePass>(gpu);
+}
+
 } // namespace
 
-std::unique_ptr<Pass> createTestTrianglePass(gpu::Context& gpu, FrameResources& resources,
-                                             const Settings&) {
-    return std::make_unique<TestTrianglePass>(gpu, resources);
+PassRegistration testTrianglePass() {
+    return {"test_triangle",
+            "one flat triangle over the image (raster), test frame",
+            frames::kTest,
+            true,
+            {.creates = {}, .reads = {}, .modifies = {kColorTarget}},
+            &create};
 }
 
 } // namespace glint

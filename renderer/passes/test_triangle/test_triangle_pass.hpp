@@ -18,7 +18,6 @@ struct TestTriangle {
 inline constexpr TestTriangle kTestTriangle{{{{-0.6f, 0.55f}, {0.7f, 0.4f}, {-0.05f, -0.65f}}},
                                             {4.0f, 1.5f, 0.5f}};
 
-std::unique_ptr<Pass> createTestTrianglePass(gpu::Context& gpu, FrameResources& resources,
-                                             const Settings& settings);
+PassRegistration testTrianglePass();
 
 } // namespace glint

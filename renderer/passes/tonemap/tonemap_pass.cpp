@@ -1,44 +1,46 @@
 #include "passes/tonemap/tonemap_pass.hpp"
 
 #include "passes/tonemap/tonemap.comp.h"
+#include "pipeline/compute_stage.hpp"
 
 namespace glint {
 
 namespace {
 
+const std::string kDisplay = "tonemap.display";
+
 class TonemapPass : public Pass {
 public:
-    TonemapPass(gpu::Context& gpu, FrameResources& resources, const Settings& settings)
-        : pipeline_(
-              gpu, passes_tonemap_tonemap_comp,
-              {.bindings = {vk::DescriptorType::eStorageImage, vk::DescriptorType::eStorageImage},
-               .pushConstantBytes = sizeof(float)})
-        , display_(resources.createTarget(gpu, "tonemap.display", vk::Format::eR8G8B8A8Unorm))
+    TonemapPass(gpu::Context& gpu, const Settings& settings)
+        : stage_(gpu, passes_tonemap_tonemap_comp, {kColorTarget, kDisplay},
+                 {.pushConstantBytes = sizeof(float), .frame = FrameBinding::None})
         , exposure_(settings.getFloat("tonemap.exposure")) {}
 
     void record(PassContext& context) override {
-        vk::CommandBuffer cmd = context.cmd;
-        context.resources.hdrColor.transition(cmd, gpu::states::computeWrite());
-        display_.transition(cmd, gpu::states::computeWrite());
-        pipeline_.bind(cmd);
-        pipeline_.pushDescriptors(cmd, gpu::DescriptorWrites()
-                                           .storageImage(0, context.resources.hdrColor.view())
-                                           .storageImage(1, display_.view()));
-        pipeline_.pushConstants(cmd, exposure_);
-        pipeline_.dispatch2D(cmd, context.resources.extent.width, context.resources.extent.height);
+        stage_.dispatch(context, exposure_, context.resources.extent);
     }
 
 private:
-    gpu::ComputePipeline pipeline_;
-    gpu::Texture& display_;
+    ComputeStage stage_;
     float exposure_;
 };
 
+std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
+    return std::make_unique<TonemapPass>(gpu, settings);
+}
+
 } // namespace
 
-std::unique_ptr<Pass> createTonemapPass(gpu::Context& gpu, FrameResources& resources,
-                                        const Settings& settings) {
-    return std::make_unique<TonemapPass>(gpu, resources, settings);
+PassRegistration tonemapPass() {
+    return {"tonemap",
+            "exposure and filmic curve to the sRGB display image (--preview)",
+            frames::kTest | frames::kHybrid | frames::kPathTrace,
+            false,
+            {.creates = {{kDisplay, vk::Format::eR8G8B8A8Unorm, TargetScale::Full, false,
+                          vk::ImageUsageFlagBits::eStorage, "the sRGB display image (--preview)"}},
+             .reads = {required(kColorTarget)}},
+            &create,
+            {{"tonemap.exposure", SettingType::Float, 0.0, -20.0, 20.0, "exposure, stops"}}};
 }
 
 } // namespace glint

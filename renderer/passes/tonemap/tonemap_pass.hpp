@@ -6,7 +6,6 @@
 
 namespace glint {
 
-std::unique_ptr<Pass> createTonemapPass(gpu::Context& gpu, FrameResources& resources,
-                                        const Settings& settings);
+PassRegistration tonemapPass();
 
 } // namespace glint

@@ -14,9 +14,9 @@ namespace {
 
 // Fewer samples under the sanitisers, which run this suite about four times slower.
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kSamples = 100000;
+constexpr int kSamplingStudySamples = 100000;
 #else
-constexpr int kSamples = 200000;
+constexpr int kSamplingStudySamples = 200000;
 #endif
 // Family-wise false-alarm rate over all cases; the Sidak correction gives each case's threshold.
 constexpr double kFamilySignificance = 0.01;
@@ -44,7 +44,7 @@ SamplingStudy runStudy(const Material& sampled, const Material& claimed, const g
     study.observed.assign(std::size_t(bins.count()) + 1, 0.0); // last cell: invalid samples
     Rng rng = makeRng(0x5eedu, seed, 7u);
     int invalid = 0;
-    for (int n = 0; n < kSamples; ++n) {
+    for (int n = 0; n < kSamplingStudySamples; ++n) {
         const glm::vec3 u(nextFloat(rng), nextFloat(rng), nextFloat(rng));
         const BsdfSample s = sampleBsdf(sampled, wo, u);
         if (!s.valid) {
@@ -61,14 +61,14 @@ SamplingStudy runStudy(const Material& sampled, const Material& claimed, const g
                 std::max(study.worstWeightError, relativeError(s.weight[k], expectedWeight[k]));
     }
     study.observed.back() = invalid;
-    study.invalidFraction = double(invalid) / kSamples;
+    study.invalidFraction = double(invalid) / kSamplingStudySamples;
     const std::vector<double> probabilities = integratePerBin(
         bins, [&](const glm::vec3& wi) { return double(bsdfPdf(claimed, wo, wi)); });
     for (const double p : probabilities) {
-        study.expected.push_back(p * kSamples);
+        study.expected.push_back(p * kSamplingStudySamples);
         study.pdfIntegral += p;
     }
-    study.expected.push_back(std::max(0.0, 1.0 - study.pdfIntegral) * kSamples);
+    study.expected.push_back(std::max(0.0, 1.0 - study.pdfIntegral) * kSamplingStudySamples);
     study.chiSquare = chiSquareTest(study.observed, study.expected);
     return study;
 }
@@ -89,7 +89,7 @@ TEST_P(BsdfSampling, MatchesPdf) {
     // The pdf integrates to one minus the probability of an invalid sample: quadrature error
     // (measured below 1e-4) plus 4 standard deviations of the invalid count.
     const double p = study.invalidFraction;
-    const double tolerance = 1e-3 + 4.0 * std::sqrt(p * (1.0 - p) / kSamples);
+    const double tolerance = 1e-3 + 4.0 * std::sqrt(p * (1.0 - p) / kSamplingStudySamples);
     EXPECT_NEAR(study.pdfIntegral, 1.0 - p, tolerance) << "pdf integral against invalid samples";
     EXPECT_LE(study.pdfIntegral, 1.0 + 1e-3);
 

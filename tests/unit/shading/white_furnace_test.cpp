@@ -15,9 +15,9 @@ namespace glint::shading::testing {
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr uint kSamples = 2048u;
+constexpr uint kFurnaceSamples = 2048u;
 #else
-constexpr uint kSamples = 16384u;
+constexpr uint kFurnaceSamples = 16384u;
 #endif
 
 struct Albedo {
@@ -29,7 +29,7 @@ struct Albedo {
 // which a furnace measuring energy undoes.
 Albedo furnace(const Material& m, const glm::vec3& wo) {
     double sum = 0.0, sumSquares = 0.0;
-    for (uint i = 0u; i < kSamples; ++i) {
+    for (uint i = 0u; i < kFurnaceSamples; ++i) {
         const glm::vec3 u(halton(0u, i), halton(1u, i), halton(2u, i));
         const BsdfSample s = sampleBsdf(m, wo, u);
         if (!s.valid)
@@ -43,8 +43,9 @@ Albedo furnace(const Material& m, const glm::vec3& wo) {
         sumSquares += energy * energy;
     }
     Albedo a;
-    a.mean = sum / kSamples;
-    a.standardError = std::sqrt(std::max(0.0, sumSquares / kSamples - a.mean * a.mean) / kSamples);
+    a.mean = sum / kFurnaceSamples;
+    a.standardError =
+        std::sqrt(std::max(0.0, sumSquares / kFurnaceSamples - a.mean * a.mean) / kFurnaceSamples);
     return a;
 }
 
