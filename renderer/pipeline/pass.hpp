@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 namespace glint {
 
@@ -95,6 +96,21 @@ struct PassRegistration {
                                     const Settings& settings);
     std::vector<SettingDefinition> settings{}; // the pass's own keys besides its on/off key
 };
+
+// A registration's `create` for pass class P, constructed from (gpu, resources, settings),
+// (gpu, resources), (gpu, settings) or (gpu), whichever it takes.
+template <typename P>
+std::unique_ptr<Pass> constructPass(gpu::Context& gpu, const FrameResources& resources,
+                                    const Settings& settings) {
+    if constexpr (std::is_constructible_v<P, gpu::Context&, const FrameResources&, const Settings&>)
+        return std::make_unique<P>(gpu, resources, settings);
+    else if constexpr (std::is_constructible_v<P, gpu::Context&, const FrameResources&>)
+        return std::make_unique<P>(gpu, resources);
+    else if constexpr (std::is_constructible_v<P, gpu::Context&, const Settings&>)
+        return std::make_unique<P>(gpu, settings);
+    else
+        return std::make_unique<P>(gpu);
+}
 
 const std::vector<PassRegistration>& passRegistry();
 

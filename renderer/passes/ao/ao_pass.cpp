@@ -45,10 +45,6 @@ private:
     SignalDenoiser denoiser_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
-    return std::make_unique<AoPass>(gpu, settings);
-}
-
 } // namespace
 
 PassRegistration aoPass() {
@@ -63,7 +59,7 @@ PassRegistration aoPass() {
                       {kVisibility, kSignalFormat, TargetScale::Full, false,
                        vk::ImageUsageFlagBits::eStorage, "denoised ambient visibility (.x)"}},
           .reads = {required("gbuffer.visibility"), required("gbuffer.normal_depth")}},
-         &create,
+         &constructPass<AoPass>,
          {raysPerPixelSetting("ao.rpp"),
           {"ao.radius", SettingType::Float, 1.0, 0.01, 1000.0, "occlusion distance, scene units"},
           choiceSetting("ao.mode", {"raytrace", "ssao"}, 0,

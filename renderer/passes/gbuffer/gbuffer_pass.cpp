@@ -47,10 +47,6 @@ private:
     gpu::Texture depth_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources& resources, const Settings&) {
-    return std::make_unique<GBufferPass>(gpu, resources);
-}
-
 } // namespace
 
 PassRegistration gbufferPass() {
@@ -73,7 +69,7 @@ PassRegistration gbufferPass() {
                          attribute("gbuffer.motion", false,
                                    "offset to the previous frame, pixels (xy); its depth (z)")},
              .reads = {}},
-            &create};
+            &constructPass<GBufferPass>};
 }
 
 } // namespace glint

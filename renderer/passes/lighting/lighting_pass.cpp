@@ -25,10 +25,6 @@ private:
     glm::uvec4 samples_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
-    return std::make_unique<LightingPass>(gpu, settings);
-}
-
 } // namespace
 
 PassRegistration lightingPass() {
@@ -41,7 +37,7 @@ PassRegistration lightingPass() {
          .reads = {required("gbuffer.visibility"), optional("shadows.visibility", Fallback::White),
                    optional("ao.visibility", Fallback::White)},
          .modifies = {kColorTarget}},
-        &create,
+        &constructPass<LightingPass>,
         {{"lighting.area_samples", SettingType::Int, 1.0, 0.0, 64.0,
           "area-light samples per pixel for the unshadowed estimate"},
          {"lighting.sky_samples", SettingType::Int, 1.0, 0.0, 64.0,

@@ -94,11 +94,6 @@ private:
     std::uint32_t seed_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources& resources,
-                             const Settings& settings) {
-    return std::make_unique<PathTracePass>(gpu, resources, settings);
-}
-
 } // namespace
 
 PassRegistration pathtracePass() {
@@ -107,7 +102,7 @@ PassRegistration pathtracePass() {
             frames::kPathTrace,
             false,
             {.creates = {}, .reads = {}, .modifies = {kColorTarget}},
-            &create,
+            &constructPass<PathTracePass>,
             {{"pathtrace.spp_per_frame", SettingType::Int, 1.0, 1.0, 256.0,
               "samples per pixel added each frame"},
              {"pathtrace.max_depth", SettingType::Int, 64.0, 1.0, 256.0,

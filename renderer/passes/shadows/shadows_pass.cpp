@@ -136,10 +136,6 @@ private:
     std::unique_ptr<gpu::Texture> placeholder_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
-    return std::make_unique<ShadowsPass>(gpu, settings);
-}
-
 } // namespace
 
 PassRegistration shadowsPass() {
@@ -155,7 +151,7 @@ PassRegistration shadowsPass() {
                        vk::ImageUsageFlagBits::eStorage,
                        "denoised visibility: .x sun, .y area lights"}},
           .reads = {required("gbuffer.visibility")}},
-         &create,
+         &constructPass<ShadowsPass>,
          {raysPerPixelSetting("shadows.rpp"),
           choiceSetting("shadows.mode", {"raytrace", "raster"}, 0,
                         "sun shadows by rays or by a shadow map (area lights always by rays)"),

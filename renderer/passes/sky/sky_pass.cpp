@@ -36,15 +36,12 @@ private:
     ComputeStage stage_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings&) {
-    return std::make_unique<SkyPass>(gpu);
-}
-
 } // namespace
 
 PassRegistration skyPass() {
-    return {"sky", "gradient sky background (compute), test frame",          frames::kTest,
-            true,  {.creates = {}, .reads = {}, .modifies = {kColorTarget}}, &create};
+    return {
+        "sky", "gradient sky background (compute), test frame",          frames::kTest,
+        true,  {.creates = {}, .reads = {}, .modifies = {kColorTarget}}, &constructPass<SkyPass>};
 }
 
 } // namespace glint

@@ -49,10 +49,6 @@ private:
     float alpha_, gamma_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
-    return std::make_unique<TaaPass>(gpu, settings);
-}
-
 } // namespace
 
 PassRegistration taaPass() {
@@ -66,7 +62,7 @@ PassRegistration taaPass() {
                        required("gbuffer.normal_depth"),
                        required(std::string("gbuffer.normal_depth") + kPreviousSuffix)},
              .modifies = {kColorTarget}},
-            &create,
+            &constructPass<TaaPass>,
             {{"taa.alpha", SettingType::Float, 0.1, 0.01, 1.0,
               "weight of the new frame in the history"},
              {"taa.clip_gamma", SettingType::Float, 1.0, 0.25, 4.0,

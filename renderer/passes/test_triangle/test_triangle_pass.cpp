@@ -39,10 +39,6 @@ private:
     gpu::GraphicsPipeline pipeline_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings&) {
-    return std::make_unique<TestTrianglePass>(gpu);
-}
-
 } // namespace
 
 PassRegistration testTrianglePass() {
@@ -51,7 +47,7 @@ PassRegistration testTrianglePass() {
             frames::kTest,
             true,
             {.creates = {}, .reads = {}, .modifies = {kColorTarget}},
-            &create};
+            &constructPass<TestTrianglePass>};
 }
 
 } // namespace glint

@@ -25,10 +25,6 @@ private:
     float exposure_;
 };
 
-std::unique_ptr<Pass> create(gpu::Context& gpu, const FrameResources&, const Settings& settings) {
-    return std::make_unique<TonemapPass>(gpu, settings);
-}
-
 } // namespace
 
 PassRegistration tonemapPass() {
@@ -39,7 +35,7 @@ PassRegistration tonemapPass() {
             {.creates = {{kDisplay, vk::Format::eR8G8B8A8Unorm, TargetScale::Full, false,
                           vk::ImageUsageFlagBits::eStorage, "the sRGB display image (--preview)"}},
              .reads = {required(kColorTarget)}},
-            &create,
+            &constructPass<TonemapPass>,
             {{"tonemap.exposure", SettingType::Float, 0.0, -20.0, 20.0, "exposure, stops"}}};
 }
 
