@@ -17,8 +17,15 @@ namespace glint {
 // Frame order: a pass reads only what earlier passes write (checked when a frame is built).
 const std::vector<PassRegistration>& passRegistry() {
     static const std::vector<PassRegistration> registry = {
-        skyPass(),      testTrianglePass(), gbufferPass(),   shadowsPass(), aoPass(),
-        lightingPass(), taaPass(),          pathtracePass(), tonemapPass(),
+        sky::registration(),           // test frame: background
+        test_triangle::registration(), // test frame: one raster triangle
+        gbuffer::registration(),       // hybrid: visibility buffer, normals, depth, motion
+        shadows::registration(),       // hybrid: sun and area-light visibility
+        ao::registration(),            // hybrid: ambient occlusion
+        lighting::registration(),      // hybrid: direct lighting into the colour
+        taa::registration(),           // hybrid: temporal anti-aliasing of the colour
+        pathtrace::registration(),     // path tracer
+        tonemap::registration(),       // every frame: the display image
     };
     return registry;
 }

@@ -225,24 +225,36 @@ TEST(Cli, HybridRenderOfASceneWritesImageTimingsAndTonemappedPreview) {
     EXPECT_TRUE(std::filesystem::exists(dir / "h.png"));
 }
 
-TEST(Cli, TraceTestAgreesWithEmbreeOnEveryBuiltInSceneAndBothGltfAssets) {
-    const std::string scenes = GLINT_SOURCE_DIR "/scenes/";
-    for (const std::string& scene :
-         {std::string("cornell"), std::string("picapica"), std::string("shiny"),
-          std::string("glass"), scenes + "engine.json", scenes + "milktruck.json"}) {
-        const Result r =
-            runGlint("trace-test --scene " + scene + " --rays 200000 --repetitions 1 --json");
-        ASSERT_EQ(r.exitCode, 0) << scene << ": " << r.err;
-        const auto json = nlohmann::json::parse(r.out);
-        EXPECT_EQ(json["rays"], 200000) << scene;
-        EXPECT_GE(json["agree_fraction"].get<double>(), 0.9999) << scene;
-        EXPECT_GE(json["coherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
-        EXPECT_GE(json["incoherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
-        EXPECT_GE(json["any_hit"]["agree_fraction"].get<double>(), 0.9999) << scene;
-        for (const char* key : {"gpu_mrays_per_s", "embree_mrays_per_s", "ratio"})
-            EXPECT_GT(json[key].get<double>(), 0.0) << scene << " " << key;
-    }
+// One test per scene, so CTest runs them side by side.
+class TraceTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TraceTest, AgreesWithEmbree) {
+    const std::string& scene = GetParam();
+    const Result r =
+        runGlint("trace-test --scene " + scene + " --rays 200000 --repetitions 1 --json");
+    ASSERT_EQ(r.exitCode, 0) << scene << ": " << r.err;
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_EQ(json["rays"], 200000) << scene;
+    EXPECT_GE(json["agree_fraction"].get<double>(), 0.9999) << scene;
+    EXPECT_GE(json["coherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
+    EXPECT_GE(json["incoherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
+    EXPECT_GE(json["any_hit"]["agree_fraction"].get<double>(), 0.9999) << scene;
+    for (const char* key : {"gpu_mrays_per_s", "embree_mrays_per_s", "ratio"})
+        EXPECT_GT(json[key].get<double>(), 0.0) << scene << " " << key;
 }
+
+// Every built-in scene and both glTF assets.
+INSTANTIATE_TEST_SUITE_P(EveryScene, TraceTest,
+                         ::testing::Values("cornell", "picapica", "shiny", "glass",
+                                           GLINT_SOURCE_DIR "/scenes/engine.json",
+                                           GLINT_SOURCE_DIR "/scenes/milktruck.json"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             const std::string& path = info.param;
+                             const auto slash = path.find_last_of('/');
+                             std::string name =
+                                 path.substr(slash == std::string::npos ? 0 : slash + 1);
+                             return name.substr(0, name.find('.'));
+                         });
 
 TEST(Cli, MalformedScenesAndUnknownNamesExitTwoNamingTheProblem) {
     const fs::path dir = scratchDirectory();

@@ -4,7 +4,7 @@
 #include "passes/common/ray_rate.hpp"
 #include "passes/denoise/signal_denoiser.hpp"
 
-namespace glint {
+namespace glint::ao {
 
 namespace {
 
@@ -47,7 +47,7 @@ private:
 
 } // namespace
 
-PassRegistration aoPass() {
+PassRegistration registration() {
     return SignalDenoiser::addTo(
         {"ao",
          "ambient occlusion, ray traced or screen space",
@@ -66,4 +66,4 @@ PassRegistration aoPass() {
                         "rays against the BVH or samples of the depth buffer")}});
 }
 
-} // namespace glint
+} // namespace glint::ao

@@ -5,8 +5,9 @@
 
 #include "pipeline/pass.hpp"
 
-namespace glint {
+namespace glint::ao {
 
-PassRegistration aoPass();
+// The pass's entry in pipeline/pass_registry.cpp.
+PassRegistration registration();
 
-} // namespace glint
+} // namespace glint::ao

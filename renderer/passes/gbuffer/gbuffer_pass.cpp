@@ -6,7 +6,7 @@
 #include "pipeline/compute_stage.hpp"
 #include "pipeline/gpu_scene.hpp"
 
-namespace glint {
+namespace glint::gbuffer {
 
 namespace {
 
@@ -49,7 +49,7 @@ private:
 
 } // namespace
 
-PassRegistration gbufferPass() {
+PassRegistration registration() {
     using U = vk::ImageUsageFlagBits;
     const auto attribute = [](const char* name, bool history, const char* description) {
         return TargetDeclaration{name,    kAttributeFormat, TargetScale::Full,
@@ -72,4 +72,4 @@ PassRegistration gbufferPass() {
             &constructPass<GBufferPass>};
 }
 
-} // namespace glint
+} // namespace glint::gbuffer

@@ -8,8 +8,9 @@
 
 #include "pipeline/pass.hpp"
 
-namespace glint {
+namespace glint::gbuffer {
 
-PassRegistration gbufferPass();
+// The pass's entry in pipeline/pass_registry.cpp.
+PassRegistration registration();
 
-} // namespace glint
+} // namespace glint::gbuffer

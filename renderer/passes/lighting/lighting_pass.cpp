@@ -3,7 +3,7 @@
 #include "passes/lighting/lighting.comp.h"
 #include "pipeline/compute_stage.hpp"
 
-namespace glint {
+namespace glint::lighting {
 
 namespace {
 
@@ -27,7 +27,7 @@ private:
 
 } // namespace
 
-PassRegistration lightingPass() {
+PassRegistration registration() {
     return {
         "lighting",
         "direct lighting of the layered materials: sun, area lights, sky, emission",
@@ -44,4 +44,4 @@ PassRegistration lightingPass() {
           "BSDF samples of the sky per pixel (its visibility is the AO)"}}};
 }
 
-} // namespace glint
+} // namespace glint::lighting

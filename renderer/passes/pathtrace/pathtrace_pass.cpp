@@ -5,7 +5,7 @@
 
 #include <cstring>
 
-namespace glint {
+namespace glint::pathtrace {
 
 namespace {
 
@@ -96,7 +96,7 @@ private:
 
 } // namespace
 
-PassRegistration pathtracePass() {
+PassRegistration registration() {
     return {"pathtrace",
             "progressive GPU path tracer (compute)",
             frames::kPathTrace,
@@ -109,4 +109,4 @@ PassRegistration pathtracePass() {
               "most path vertices (Russian roulette ends most paths sooner)"}}};
 }
 
-} // namespace glint
+} // namespace glint::pathtrace

@@ -9,7 +9,7 @@
 
 #include <limits>
 
-namespace glint {
+namespace glint::shadows {
 
 namespace {
 
@@ -138,7 +138,7 @@ private:
 
 } // namespace
 
-PassRegistration shadowsPass() {
+PassRegistration registration() {
     return SignalDenoiser::addTo(
         {"shadows",
          "soft shadows from the sun and area lights, ray traced or shadow-mapped",
@@ -161,4 +161,4 @@ PassRegistration shadowsPass() {
            "view distance the shadow map covers (raster mode); beyond it the sun is unshadowed"}}});
 }
 
-} // namespace glint
+} // namespace glint::shadows

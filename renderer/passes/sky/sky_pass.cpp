@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-namespace glint {
+namespace glint::sky {
 
 namespace {
 
@@ -38,10 +38,10 @@ private:
 
 } // namespace
 
-PassRegistration skyPass() {
+PassRegistration registration() {
     return {
         "sky", "gradient sky background (compute), test frame",          frames::kTest,
         true,  {.creates = {}, .reads = {}, .modifies = {kColorTarget}}, &constructPass<SkyPass>};
 }
 
-} // namespace glint
+} // namespace glint::sky

@@ -3,7 +3,7 @@
 #include "passes/taa/taa.comp.h"
 #include "pipeline/compute_stage.hpp"
 
-namespace glint {
+namespace glint::taa {
 
 namespace {
 
@@ -51,7 +51,7 @@ private:
 
 } // namespace
 
-PassRegistration taaPass() {
+PassRegistration registration() {
     return {"taa",
             "temporal anti-aliasing: jitter, reprojection, YCoCg variance clipping",
             frames::kHybrid,
@@ -69,4 +69,4 @@ PassRegistration taaPass() {
               "half-width of the colour clip box, in standard deviations"}}};
 }
 
-} // namespace glint
+} // namespace glint::taa

@@ -6,8 +6,9 @@
 
 #include "pipeline/pass.hpp"
 
-namespace glint {
+namespace glint::taa {
 
-PassRegistration taaPass();
+// The pass's entry in pipeline/pass_registry.cpp.
+PassRegistration registration();
 
-} // namespace glint
+} // namespace glint::taa

@@ -4,7 +4,7 @@
 #include "passes/test_triangle/test_triangle.vert.h"
 #include "pipeline/compute_stage.hpp"
 
-namespace glint {
+namespace glint::test_triangle {
 
 namespace {
 
@@ -41,7 +41,7 @@ private:
 
 } // namespace
 
-PassRegistration testTrianglePass() {
+PassRegistration registration() {
     return {"test_triangle",
             "one flat triangle over the image (raster), test frame",
             frames::kTest,
@@ -50,4 +50,4 @@ PassRegistration testTrianglePass() {
             &constructPass<TestTrianglePass>};
 }
 
-} // namespace glint
+} // namespace glint::test_triangle

@@ -7,7 +7,7 @@
 
 #include <array>
 
-namespace glint {
+namespace glint::test_triangle {
 
 struct TestTriangle {
     // Vertices in normalised device coordinates (x right, y down), counter-clockwise on screen.
@@ -18,6 +18,7 @@ struct TestTriangle {
 inline constexpr TestTriangle kTestTriangle{{{{-0.6f, 0.55f}, {0.7f, 0.4f}, {-0.05f, -0.65f}}},
                                             {4.0f, 1.5f, 0.5f}};
 
-PassRegistration testTrianglePass();
+// The pass's entry in pipeline/pass_registry.cpp.
+PassRegistration registration();
 
-} // namespace glint
+} // namespace glint::test_triangle

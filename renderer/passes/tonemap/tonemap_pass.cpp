@@ -3,7 +3,7 @@
 #include "passes/tonemap/tonemap.comp.h"
 #include "pipeline/compute_stage.hpp"
 
-namespace glint {
+namespace glint::tonemap {
 
 namespace {
 
@@ -27,7 +27,7 @@ private:
 
 } // namespace
 
-PassRegistration tonemapPass() {
+PassRegistration registration() {
     return {"tonemap",
             "exposure and filmic curve to the sRGB display image (--preview)",
             frames::kTest | frames::kHybrid | frames::kPathTrace,
@@ -39,4 +39,4 @@ PassRegistration tonemapPass() {
             {{"tonemap.exposure", SettingType::Float, 0.0, -20.0, 20.0, "exposure, stops"}}};
 }
 
-} // namespace glint
+} // namespace glint::tonemap

@@ -4,8 +4,9 @@
 
 #include "pipeline/pass.hpp"
 
-namespace glint {
+namespace glint::tonemap {
 
-PassRegistration tonemapPass();
+// The pass's entry in pipeline/pass_registry.cpp.
+PassRegistration registration();
 
-} // namespace glint
+} // namespace glint::tonemap

@@ -87,9 +87,10 @@ bool sameSurface(const image::Image& normalDepth, std::size_t pixel, const shadi
     return gpuDepth > 0.0f && std::abs(gpuDepth - depth) < 1e-3f * depth;
 }
 
-class ShadowModes : public GpuTest, public ::testing::WithParamInterface<const char*> {};
-
 } // namespace
+
+// Outside the anonymous namespace: the test classes derived from it have external linkage.
+class ShadowModes : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(ShadowModes, SunShadowsMatchEmbreeVisibility) {
     const std::string mode = GetParam();

@@ -30,9 +30,10 @@ image::Image cpuReference(const scene::Scene& scene, vk::Extent2D extent, std::u
     return reference::renderReference(prepared, options, statistics);
 }
 
-class PathTraceAgreement : public GpuTest, public ::testing::WithParamInterface<const char*> {};
-
 } // namespace
+
+// Outside the anonymous namespace: the test classes derived from it have external linkage.
+class PathTraceAgreement : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(PathTraceAgreement, GpuPathTracerMatchesTheReferenceByTheWelchTest) {
     const scene::Scene scene = scene::loadScene(GetParam());

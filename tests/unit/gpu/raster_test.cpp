@@ -22,8 +22,8 @@ TEST_F(GpuTest, RasterisedTriangleCoversExactlyThePixelCentresInsideIt) {
 
     std::array<std::array<double, 2>, 3> screen;
     for (int i = 0; i < 3; ++i)
-        screen[i] = {(glint::kTestTriangle.vertices[i][0] + 1.0) * 0.5 * width,
-                     (glint::kTestTriangle.vertices[i][1] + 1.0) * 0.5 * height};
+        screen[i] = {(glint::test_triangle::kTestTriangle.vertices[i][0] + 1.0) * 0.5 * width,
+                     (glint::test_triangle::kTestTriangle.vertices[i][1] + 1.0) * 0.5 * height};
     const double twiceArea = edge(screen[0], screen[1], screen[2][0], screen[2][1]);
     int inside = 0, covered = 0, mismatches = 0;
     for (std::uint32_t y = 0; y < height; ++y)
@@ -42,7 +42,8 @@ TEST_F(GpuTest, RasterisedTriangleCoversExactlyThePixelCentresInsideIt) {
             }
             bool isTriangle = true;
             for (int c = 0; c < 3; ++c)
-                isTriangle = isTriangle && image.at(x, y, c) == glint::kTestTriangle.radiance[c];
+                isTriangle = isTriangle &&
+                             image.at(x, y, c) == glint::test_triangle::kTestTriangle.radiance[c];
             covered += isTriangle;
             if (minimumDistance < 1e-3)
                 continue; // on an edge: the tie-breaking rule decides, not geometry
