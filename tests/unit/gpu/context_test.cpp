@@ -9,6 +9,13 @@ TEST_F(GpuTest, CreatesAVulkan13DeviceWithTimestamps) {
     EXPECT_TRUE(gpu().limits().timestampComputeAndGraphics);
 }
 
+// The frame labels every pass (VK_EXT_debug_utils); with the validation layers on, as in every GPU
+// test, the extension is there, and misnested labels in any frame test would be reported errors.
+TEST_F(GpuTest, PassLabelsAreOnWhereTheInstanceHasDebugUtils) {
+    ASSERT_TRUE(gpu().validationEnabled());
+    EXPECT_TRUE(gpu().debugLabels());
+}
+
 TEST(DeviceSelection, ListMarksExactlyOneChosenDevice) {
     const auto devices = glint::gpu::listDevices();
     ASSERT_FALSE(devices.empty());
