@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
+#include <numbers>
 #include <optional>
 
 namespace glint::scene {
@@ -46,11 +47,12 @@ template <int N> glm::vec<N, float> vectorOf(const std::vector<double>& values) 
 
 class Converter {
 public:
-    Converter(const tinygltf::Model& model, const std::string& file)
+    Converter(const tinygltf::Model& model, const std::string& file, bool readCamera)
         : model_(model)
-        , errors_{file} {}
+        , errors_{file}
+        , readCamera_(readCamera) {}
 
-    Scene run() {
+    GltfScene run() {
         if (model_.scenes.empty())
             errors_.fail("scenes", "the file defines no scene");
         const int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
@@ -61,11 +63,45 @@ public:
             errors_.fail(indexed("scenes", static_cast<std::size_t>(sceneIndex)),
                          "the scene contains no triangles");
         finishScene(scene_);
-        return std::move(scene_);
+        GltfScene result{std::move(scene_), std::nullopt};
+        if (readCamera_ && cameraNode_)
+            convertCamera(*cameraNode_, result);
+        return result;
     }
 
 private:
     enum class Visit { Unseen, Entered, Done };
+
+    struct CameraNode {
+        std::size_t index;
+        glm::mat4 world;
+    };
+
+    // glTF cameras look down their node's -Z with +Y up.
+    void convertCamera(const CameraNode& node, GltfScene& result) const {
+        const std::string nodePath = indexed("nodes", node.index);
+        const tinygltf::Camera& camera = element(model_.cameras, model_.nodes[node.index].camera,
+                                                 "cameras", nodePath + ".camera", errors_);
+        const std::string path =
+            indexed("cameras", static_cast<std::size_t>(model_.nodes[node.index].camera));
+        if (camera.type != "perspective")
+            errors_.fail(path, "camera type '" + camera.type +
+                                   "' is not supported (glint's cameras are perspective)");
+        const double yfov = camera.perspective.yfov;
+        if (!(yfov > 0.0 && yfov < std::numbers::pi))
+            errors_.fail(path + ".perspective.yfov", "must be in (0, pi) radians");
+        const glm::vec3 position(node.world[3]);
+        const glm::vec3 forward = -glm::vec3(node.world[2]);
+        const glm::vec3 up(node.world[1]);
+        if (!(glm::length(forward) > 0.0f) || !(glm::length(up) > 0.0f))
+            errors_.fail(nodePath, "the camera's transform has no direction");
+        Camera out;
+        out.position = position;
+        out.target = position + glm::normalize(forward);
+        out.up = glm::normalize(up);
+        out.verticalFovDegrees = static_cast<float>(glm::degrees(yfov));
+        result.camera = out;
+    }
 
     // Depth first with an explicit stack (a deep hierarchy must not exhaust the call stack); a
     // node entered twice is a cycle or a node with two parents, both invalid in glTF.
@@ -103,6 +139,8 @@ private:
             if (node.mesh != -1)
                 for (std::uint32_t mesh : meshesOf(node.mesh, nodePath + ".mesh"))
                     addInstance(scene_, mesh, world);
+            if (node.camera != -1 && (!cameraNode_ || cameraNode_->index > index))
+                cameraNode_ = CameraNode{index, world};
             stack.push_back({step.node, world, true});
             for (int child : node.children) {
                 element(model_.nodes, child, "nodes", nodePath + ".children", errors_);
@@ -383,7 +421,9 @@ private:
 
     const tinygltf::Model& model_;
     GltfErrors errors_;
+    bool readCamera_;
     Scene scene_;
+    std::optional<CameraNode> cameraNode_; // the first node in node order with a camera
     std::map<int, std::vector<std::uint32_t>> meshes_;
     std::map<int, std::uint32_t> materials_;
     std::map<std::pair<int, bool>, int> textures_;
@@ -391,8 +431,8 @@ private:
 
 } // namespace
 
-Scene convertGltfModel(const tinygltf::Model& model, const std::string& file) {
-    return Converter(model, file).run();
+GltfScene convertGltfModel(const tinygltf::Model& model, const std::string& file, bool readCamera) {
+    return Converter(model, file, readCamera).run();
 }
 
 } // namespace glint::scene

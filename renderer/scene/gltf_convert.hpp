@@ -18,12 +18,16 @@
 // Emission = emissiveFactor (times KHR_materials_emissive_strength). Textures: baseColorTexture
 // (sRGB) -> baseColor; metallicRoughnessTexture -> roughness (green) and metalness (blue);
 // normalTexture -> normal with its scale. Only TEXCOORD_0 is read.
+// Camera: the perspective camera of the first node (in node order) reached from the scene that has
+// one, with its yfov (its aspectRatio is not applied: the render's size decides); an orthographic
+// one there is an error.
 // Not carried over: alpha (surfaces are opaque), occlusion and emissive textures, samplers
-// (textures repeat), KHR_texture_transform, clearcoat textures, cameras, skins, morph targets,
-// animations.
+// (textures repeat), KHR_texture_transform, clearcoat textures, skins, morph targets,
+// animations, punctual lights.
 
 #include "scene/scene.hpp"
 
+#include <optional>
 #include <string>
 
 namespace tinygltf {
@@ -32,8 +36,14 @@ class Model;
 
 namespace glint::scene {
 
-// `file` names the source in messages. The result has meshes, materials, textures and instances;
-// camera, sun and environment keep their defaults.
-Scene convertGltfModel(const tinygltf::Model& model, const std::string& file);
+struct GltfScene {
+    // Meshes, materials, textures and instances; camera, sun and environment keep their defaults.
+    Scene scene;
+    std::optional<Camera> camera; // the file's, when it has one
+};
+
+// `file` names the source in messages. `readCamera`: convert the file's camera (a file opened
+// directly); an included file's camera is not used, so an unsupported one there is no error.
+GltfScene convertGltfModel(const tinygltf::Model& model, const std::string& file, bool readCamera);
 
 } // namespace glint::scene

@@ -62,13 +62,8 @@ void checkVersion(const JsonNode& document) {
         version.fail("glTF version '" + version.string() + "' is not supported (1.x and 2.x are)");
 }
 
-} // namespace
-
-Scene importGltf(const std::filesystem::path& path) {
-    return importGltf(readFileBytes(path), path);
-}
-
-Scene importGltf(std::span<const std::uint8_t> bytes, const std::filesystem::path& path) {
+GltfScene importBytes(std::span<const std::uint8_t> bytes, const std::filesystem::path& path,
+                      bool readCamera) {
     const std::string file = path.string();
     const std::filesystem::path baseDirectory = path.parent_path();
     const bool binary = isGlb(bytes);
@@ -101,7 +96,25 @@ Scene importGltf(std::span<const std::uint8_t> bytes, const std::filesystem::pat
                                                             baseDirectory.string());
     if (!loaded || !error.empty())
         throw InputError(source + ": " + (error.empty() ? "tinygltf failed" : oneLine(error)));
-    return convertGltfModel(model, source);
+    return convertGltfModel(model, source, readCamera);
+}
+
+} // namespace
+
+Scene importGltf(const std::filesystem::path& path) {
+    return importBytes(readFileBytes(path), path, false).scene;
+}
+
+Scene importGltf(std::span<const std::uint8_t> bytes, const std::filesystem::path& path) {
+    return importBytes(bytes, path, false).scene;
+}
+
+GltfScene importGltfScene(const std::filesystem::path& path) {
+    return importBytes(readFileBytes(path), path, true);
+}
+
+GltfScene importGltfScene(std::span<const std::uint8_t> bytes, const std::filesystem::path& path) {
+    return importBytes(bytes, path, true);
 }
 
 } // namespace glint::scene

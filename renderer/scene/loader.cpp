@@ -6,6 +6,7 @@
 #include "scene/gltf_import.hpp"
 #include "scene/scene_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 
@@ -28,12 +29,28 @@ const std::vector<BuiltinScene>& builtinScenes() {
     return scenes;
 }
 
+bool emitsLight(const Scene& scene) {
+    return std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
+        return m.emission.r > 0.0f || m.emission.g > 0.0f || m.emission.b > 0.0f;
+    });
+}
+
+// The file's own camera, else one that frames the scene. Lighting as authored: a file with
+// emissive materials is lit by them alone (no sun, a black environment); one with no light of
+// its own gets the default sun and sky, so it is not rendered black.
 Scene openGltf(const std::filesystem::path& path) {
-    Scene scene = importGltf(path);
+    GltfScene file = importGltfScene(path);
+    Scene& scene = file.scene;
     scene.name = path.stem().string();
-    scene.camera = cameraFraming(scene.worldBounds());
-    scene.sun = defaultSun();
-    return scene;
+    scene.camera = file.camera ? *file.camera : cameraFraming(scene.worldBounds());
+    if (emitsLight(scene)) {
+        scene.sun.reset();
+        scene.environment =
+            Environment{.kind = EnvironmentKind::Constant, .constant = glm::vec3(0.0f)};
+    } else {
+        scene.sun = defaultSun();
+    }
+    return std::move(scene);
 }
 
 } // namespace

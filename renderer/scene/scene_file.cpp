@@ -92,8 +92,10 @@ public:
         if (const auto textures = top.optional("textures"))
             for (const JsonNode& texture : textures->elements())
                 readTexture(texture);
-        for (const JsonNode& material : top.required("materials").elements(1))
-            readMaterial(material);
+        // Optional: instances that place glTF files bring their own materials.
+        if (const auto materials = top.optional("materials"))
+            for (const JsonNode& material : materials->elements(1))
+                readMaterial(material);
         if (const auto meshes = top.optional("meshes"))
             for (const JsonNode& mesh : meshes->elements())
                 readMesh(mesh);

@@ -9,7 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {
         // External buffers and images resolve in a directory that does not exist.
-        glint::scene::importGltf({data, size}, "/nonexistent/fuzz.gltf");
+        // With the camera read, as for a file opened directly.
+        glint::scene::importGltfScene({data, size}, "/nonexistent/fuzz.gltf");
     } catch (const glint::InputError&) {
     }
     return 0;

@@ -225,6 +225,33 @@ TEST(Cli, HybridRenderOfASceneWritesImageTimingsAndTonemappedPreview) {
     EXPECT_TRUE(std::filesystem::exists(dir / "h.png"));
 }
 
+// The Blender export of the Cornell box opened directly: its own camera, only its own light, and
+// the same image as a scene file that places it with that camera (the glTF issue's acceptance).
+TEST(Cli, ABlenderExportRendersWithItsOwnCameraAndLightLikeItsSceneFile) {
+    const auto dir = scratchDirectory();
+    const std::string scenes = GLINT_SOURCE_DIR "/scenes/";
+    for (const char* name : {"cornell_blender.glb", "cornell_blender.json"}) {
+        const Result r = runGlint("reference --scene " + scenes + name +
+                                  " --width 64 --height 64 --spp 16 --out " +
+                                  (dir / (std::string(name) + ".exr")).string());
+        ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    }
+    const Result compared =
+        runGlint("compare --json " + (dir / "cornell_blender.json.exr").string() + " " +
+                 (dir / "cornell_blender.glb.exr").string());
+    ASSERT_EQ(compared.exitCode, 0) << compared.err;
+    EXPECT_LT(nlohmann::json::parse(compared.out)["flip"].get<double>(), 0.01);
+
+    // The scene file has no sun and a black environment: the match above says the .glb has none
+    // either, and its camera is the file's. It is not black: its emission lights it.
+    const glint::image::Image image =
+        glint::image::readImage(dir / "cornell_blender.glb.exr").withChannels({"R", "G", "B"});
+    double sum = 0.0;
+    for (float v : image.pixels)
+        sum += v;
+    EXPECT_GT(sum / double(image.pixels.size()), 0.01) << "lit by its emission";
+}
+
 // One test per scene, so CTest runs them side by side.
 class TraceTest : public ::testing::TestWithParam<std::string> {};
 

@@ -2,10 +2,12 @@
 #include "scene/loader.hpp"
 #include "scene_checks.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace glint::scene {
 namespace {
@@ -191,6 +193,92 @@ TEST(GltfImport, StripsBecomeTrianglesWithFlatNormalsAndNodeTransforms) {
     EXPECT_EQ(scene.worldBounds().max, glm::vec3(7, 2, 0));
     // The default material of glTF: white and fully metallic.
     EXPECT_EQ(scene.materials[0].layers.back().metalness, 1.0f);
+}
+
+// The strip, with camera nodes: `cameras` (each {node index, translation, rotation, camera index})
+// and the cameras themselves.
+json withCameras(json document, const json& cameras, const json& nodes) {
+    document["cameras"] = cameras;
+    for (const json& node : nodes) {
+        document["nodes"].push_back(node);
+        document["scenes"][0]["nodes"].push_back(document["nodes"].size() - 1);
+    }
+    return document;
+}
+
+GltfScene importWithViewing(const json& document) {
+    const std::string text = document.dump();
+    return importGltfScene({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
+                           "memory.gltf");
+}
+
+json perspective(double yfov) {
+    return {{"type", "perspective"}, {"perspective", {{"yfov", yfov}, {"znear", 0.01}}}};
+}
+
+TEST(GltfImport, TheFirstCameraNodeInNodeOrderIsTheScenesCamera) {
+    // Node 1: turned 90 degrees about +y (it looks down -x); node 2: another camera, later.
+    const double s = std::sqrt(0.5);
+    const json document =
+        withCameras(stripDocument(), {perspective(0.5), perspective(1.0)},
+                    {{{"camera", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, s, 0, s}}},
+                     {{"camera", 1}, {"translation", {9, 9, 9}}}});
+    const GltfScene file = importWithViewing(document);
+    ASSERT_TRUE(file.camera);
+    EXPECT_EQ(file.camera->position, glm::vec3(1, 2, 3));
+    const glm::vec3 forward = file.camera->target - file.camera->position;
+    EXPECT_NEAR(forward.x, -1.0f, 1e-6f);
+    EXPECT_NEAR(forward.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(forward.z, 0.0f, 1e-6f);
+    EXPECT_NEAR(file.camera->up.y, 1.0f, 1e-6f);
+    EXPECT_NEAR(file.camera->verticalFovDegrees, 0.5 * 180.0 / std::numbers::pi, 1e-4);
+    EXPECT_FALSE(importWithViewing(stripDocument()).camera);
+}
+
+TEST(GltfImport, AnOrthographicOrBadFirstCameraIsNamed) {
+    const json orthographic = {
+        {"type", "orthographic"},
+        {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"zfar", 10}, {"znear", 0.1}}}};
+    expectInputError(
+        [&] {
+            importWithViewing(withCameras(stripDocument(), json::array({orthographic}),
+                                          json::array({{{"camera", 0}}})));
+        },
+        {"memory.gltf: ", "cameras[0]: camera type 'orthographic' is not supported"});
+    expectInputError(
+        [&] {
+            importWithViewing(withCameras(stripDocument(), json::array({perspective(4.0)}),
+                                          json::array({{{"camera", 0}}})));
+        },
+        {"memory.gltf: ", "cameras[0].perspective.yfov: must be in (0, pi) radians"});
+    // Included by a scene file, the camera is not read, so it is no error there.
+    expectValidScene(importDocument(
+        withCameras(stripDocument(), json::array({orthographic}), json::array({{{"camera", 0}}}))));
+}
+
+// A file opened directly: its camera when it has one, and lighting as authored.
+TEST(GltfImport, AnOpenedFileKeepsItsCameraAndIsLitOnlyByItsOwnEmission) {
+    const auto dir = std::filesystem::temp_directory_path() / "glint-gltf-camera";
+    std::filesystem::create_directories(dir);
+    const auto write = [&](const std::string& name, const json& document) {
+        std::ofstream(dir / name) << document.dump();
+        return loadScene((dir / name).string());
+    };
+    json lamp = withCameras(stripDocument(), json::array({perspective(0.7)}),
+                            json::array({{{"camera", 0}, {"translation", {0, 1, 10}}}}));
+    lamp["materials"] = {{{"emissiveFactor", {1, 1, 1}}}};
+    lamp["meshes"][0]["primitives"][0]["material"] = 0;
+    const Scene lit = write("lamp.gltf", lamp);
+    EXPECT_EQ(lit.camera.position, glm::vec3(0, 1, 10));
+    EXPECT_FALSE(lit.sun) << "no sun the file does not have";
+    EXPECT_EQ(lit.environment.kind, EnvironmentKind::Constant);
+    EXPECT_EQ(lit.environment.constant, glm::vec3(0.0f));
+
+    const Scene dark = write("dark.gltf", stripDocument());
+    EXPECT_TRUE(dark.sun) << "a file with no light of its own gets the default sun and sky";
+    EXPECT_EQ(dark.environment.kind, EnvironmentKind::GradientSky);
+    EXPECT_NE(dark.camera.position, glm::vec3(0, 1, 10)) << "framed, not a file camera";
+    std::filesystem::remove_all(dir);
 }
 
 TEST(GltfImport, MalformedDocumentsAreNamed) {

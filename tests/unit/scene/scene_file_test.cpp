@@ -134,6 +134,18 @@ TEST_F(SceneFileTest, UnknownAndDuplicateNamesAreNamed) {
                 "the name 'white' is already used by materials[0]");
 }
 
+TEST_F(SceneFileTest, AFileOfGltfIncludesNeedsNoMaterialsOfItsOwn) {
+    const std::string box =
+        (testing::assimpModels / "glTF2/BoxTextured-glTF/BoxTextured.gltf").string();
+    const json scene = {{"instances", {{{"gltf", box}}}}};
+    const Scene loaded = loadSceneFile(write(scene.dump(), "includes.json"));
+    testing::expectValidScene(loaded);
+    EXPECT_FALSE(loaded.materials.empty()) << "the glTF's materials come with it";
+    // A mesh still names one.
+    expectError([](json& s) { s.erase("materials"); }, "meshes[0].material",
+                "no entry of materials is named 'white' (there are none)");
+}
+
 TEST_F(SceneFileTest, StructuralProblemsAreNamed) {
     expectError([](json& s) { s["materials"][0].erase("layers"); }, "materials[0]",
                 "missing required key 'layers'");
