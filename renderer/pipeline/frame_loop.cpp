@@ -208,7 +208,7 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
         profiler.beginFrame(cmd, frame);
         beginFrame(cmd, frame);
         counters.beginFrame(cmd, slot);
-        PassContext context{gpu_, cmd, resources_, settings_, frame, profiler};
+        PassContext context{gpu_, cmd, resources_, settings_, profiler};
         for (std::uint32_t p = 0; p < passes_.size(); ++p) {
             const auto& [name, pass] = passes_[p];
             counters.beginPass(cmd, slot, p);

@@ -54,7 +54,6 @@ struct PassContext {
     vk::CommandBuffer cmd;
     FrameResources& resources;
     const Settings& settings;
-    std::uint64_t frameIndex;
     gpu::GpuProfiler& profiler;
 
     gpu::GpuProfiler::Scope subScope(const std::string& name) { return {profiler, cmd, name}; }
