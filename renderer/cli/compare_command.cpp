@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "image/colormap.hpp"
 #include "image/compare.hpp"
+#include "image/components.hpp"
 #include "image/image_io.hpp"
 
 #include <algorithm>
@@ -25,6 +26,7 @@ struct CompareArguments {
     std::string flipHeatmap;
     std::string relMseMap;
     std::string welchMap;
+    std::string component;
     int blockSize = 16;
     double alpha = 0.05;
 };
@@ -93,8 +95,15 @@ void runCompare(const CompareArguments& args) {
                          args.reference + " is " + rangeName(range) +
                          "; compare images of one kind");
 
-    const image::Image reference = image::readImage(args.reference);
-    const image::Image test = image::readImage(args.test);
+    image::Image reference = image::readImage(args.reference);
+    image::Image test = image::readImage(args.test);
+    if (!args.component.empty()) {
+        reference = image::componentImage(reference, args.component, args.reference);
+        // A test image with components of its own is scored by the same one; one without (a
+        // hybrid frame's debug.view of the effect) is that component already.
+        if (test.findChannel(image::componentChannels(args.component)[0]))
+            test = image::componentImage(test, args.component, args.test);
+    }
     const image::Comparison comparison = image::compareImages(reference, test,
                                                               {.range = range,
                                                                .welchBlockSize = args.blockSize,
@@ -133,6 +142,9 @@ void registerCompareCommand(CLI::App& app) {
                         "write the relMSE map as a magma PNG (log scale)");
     command->add_option("--welch-map", args->welchMap,
                         "write the Welch test's rejected blocks as a PNG");
+    command->add_option("--component", args->component,
+                        "score one path component of the reference (" + image::pathComponentList() +
+                            ") against TEST's own, or against TEST's R, G, B when it has none");
     command->add_option("--block", args->blockSize, "Welch test block size in pixels")
         ->capture_default_str();
     command->add_option("--alpha", args->alpha, "Welch test significance level")

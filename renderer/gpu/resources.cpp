@@ -146,6 +146,24 @@ void uploadToBuffer(Context& context, const Buffer& destination, std::span<const
     });
 }
 
+void uploadToTexture(Context& context, Texture& destination, std::span<const std::byte> texels) {
+    const vk::Extent2D extent = destination.extent();
+    const std::size_t size =
+        std::size_t(extent.width) * extent.height * bytesPerPixel(destination.format());
+    if (texels.size() != size)
+        throw std::invalid_argument("uploadToTexture: texel data does not match the texture");
+    Buffer staging(context, size, vk::BufferUsageFlagBits::eTransferSrc, MemoryUse::Upload);
+    std::memcpy(staging.mapped(), texels.data(), size);
+    context.submitAndWait([&](vk::CommandBuffer cmd) {
+        destination.transition(cmd, states::transferDestination());
+        const vk::BufferImageCopy region(0, 0, 0,
+                                         vk::ImageSubresourceLayers(destination.aspect(), 0, 0, 1),
+                                         {0, 0, 0}, vk::Extent3D(extent.width, extent.height, 1));
+        cmd.copyBufferToImage(staging.handle(), destination.image(),
+                              vk::ImageLayout::eTransferDstOptimal, region);
+    });
+}
+
 std::vector<std::byte> readBuffer(Context& context, const Buffer& source) {
     Buffer staging(context, source.size(), vk::BufferUsageFlagBits::eTransferDst,
                    MemoryUse::Readback);

@@ -91,6 +91,10 @@ void transition(vk::CommandBuffer cmd, std::span<Texture* const> textures, const
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits.
 void uploadToBuffer(Context& context, const Buffer& destination, std::span<const std::byte> data);
 
+// Copies tightly packed texels into the whole of a colour texture (created with eTransferDst)
+// through a staging buffer and waits.
+void uploadToTexture(Context& context, Texture& destination, std::span<const std::byte> texels);
+
 // Copies a whole DeviceLocal buffer to the host and waits.
 std::vector<std::byte> readBuffer(Context& context, const Buffer& source);
 

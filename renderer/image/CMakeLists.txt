@@ -4,7 +4,8 @@ add_library(glint_image STATIC
   flip.cpp
   welch.cpp
   colormap.cpp
-  compare.cpp)
+  compare.cpp
+  components.cpp)
 target_link_libraries(glint_image PUBLIC glint_core glint_shading glint_openimageio
                       nlohmann_json::nlohmann_json
                       PRIVATE TBB::tbb glint_warnings)

@@ -2,6 +2,7 @@
 #include "passes/gbuffer/gbuffer_pass.hpp"
 #include "passes/lighting/lighting_pass.hpp"
 #include "passes/pathtrace/pathtrace_pass.hpp"
+#include "passes/reflections/reflections_pass.hpp"
 #include "passes/shadows/shadows_pass.hpp"
 #include "passes/sky/sky_pass.hpp"
 #include "passes/taa/taa_pass.hpp"
@@ -23,6 +24,7 @@ const std::vector<PassRegistration>& passRegistry() {
         shadows::registration(),       // hybrid: sun and area-light visibility
         ao::registration(),            // hybrid: ambient occlusion
         lighting::registration(),      // hybrid: direct lighting into the colour
+        reflections::registration(),   // hybrid: ray-traced reflections added to the colour
         taa::registration(),           // hybrid: temporal anti-aliasing of the colour
         pathtrace::registration(),     // path tracer
         tonemap::registration(),       // every frame: the display image

@@ -1,5 +1,6 @@
 #include "reference/path_tracer.hpp"
 
+#include "image/components.hpp"
 #include "reference/cpu_integrator.hpp"
 
 #include <atomic>
@@ -25,6 +26,8 @@ image::Image renderReference(const RenderScene& scene, const ReferenceOptions& o
     // Welford running mean and M2 per pixel and channel.
     const std::size_t pixels = std::size_t(width) * height;
     std::vector<glm::dvec3> mean(pixels, glm::dvec3(0.0)), m2(pixels, glm::dvec3(0.0));
+    using ComponentSums = std::array<glm::dvec3, image::kPathComponents.size()>;
+    std::vector<ComponentSums> componentSums(pixels, ComponentSums{});
     std::array<std::vector<glm::dvec3>, 4> quarterSums;
     quarterSums.fill(std::vector<glm::dvec3>(pixels, glm::dvec3(0.0)));
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
@@ -54,8 +57,14 @@ image::Image renderReference(const RenderScene& scene, const ReferenceOptions& o
                             forward + px * tanHalf * aspect * right - py * tanHalf * up);
                         const shading::Ray ray{camera.position, 0.0f, direction,
                                                shading::kDistantLight};
-                        const glm::dvec3 value(
-                            shading::traceRadiance(view, ray, rng, options.maxDepth, rays));
+                        const shading::PathRadiance path =
+                            shading::traceRadiance(view, ray, rng, options.maxDepth, rays, 0.0f);
+                        const glm::dvec3 value(shading::pathTotal(path));
+                        ComponentSums& components = componentSums[p];
+                        components[0] += glm::dvec3(path.direct);
+                        components[1] += glm::dvec3(path.reflections);
+                        components[2] += glm::dvec3(path.gi);
+                        components[3] += glm::dvec3(path.transmission);
                         const glm::dvec3 delta = value - mean[p];
                         mean[p] += delta / double(sampleIndex + 1);
                         m2[p] += delta * (value - mean[p]);
@@ -73,15 +82,23 @@ image::Image renderReference(const RenderScene& scene, const ReferenceOptions& o
     statistics.paths = std::uint64_t(done) * pixels;
     statistics.rays = rayTotal.load();
 
-    image::Image image(width, height, {"R", "G", "B", "var.R", "var.G", "var.B", "spp"});
+    std::vector<std::string> channels = {"R", "G", "B", "var.R", "var.G", "var.B", "spp"};
+    for (std::string_view component : image::kPathComponents)
+        for (const std::string& channel : image::componentChannels(component))
+            channels.push_back(channel);
+    image::Image image(width, height, channels);
+    const std::size_t stride = channels.size();
     for (std::size_t p = 0; p < pixels; ++p) {
         const glm::dvec3 variance = done > 1 ? m2[p] / double(done - 1) : glm::dvec3(0.0);
-        float* out = &image.pixels[p * 7];
+        float* out = &image.pixels[p * stride];
         for (int c = 0; c < 3; ++c) {
             out[c] = static_cast<float>(mean[p][c]);
             out[3 + c] = static_cast<float>(variance[c]);
         }
         out[6] = static_cast<float>(done);
+        for (std::size_t k = 0; k < image::kPathComponents.size(); ++k)
+            for (int c = 0; c < 3; ++c)
+                out[7 + 3 * k + c] = static_cast<float>(componentSums[p][k][c] / done);
     }
     for (std::uint32_t k = 0; k < 4; ++k) {
         // Samples k, k + 4, k + 8, ... below `done`.

@@ -13,7 +13,7 @@
 
 namespace glint::reference {
 
-inline constexpr const char* kReferenceRendererVersion = "glint-reference-1";
+inline constexpr const char* kReferenceRendererVersion = "glint-reference-2";
 
 struct ReferenceOptions {
     int width = 640;
@@ -37,8 +37,9 @@ struct ReferenceStatistics {
 };
 
 // Channels: R, G, B (mean), var.R, var.G, var.B (unbiased sample variance of the individual
-// samples), spp. `onPass` (may be empty) is called after each pass of whole-image samples with
-// the number of samples done so far.
+// samples), spp, then the mean of each path component (image/components.hpp) as
+// <component>.R/G/B; the components sum to the mean. `onPass` (may be empty) is called after each
+// pass of whole-image samples with the number of samples done so far.
 image::Image renderReference(const RenderScene& scene, const ReferenceOptions& options,
                              ReferenceStatistics& statistics,
                              const std::function<void(std::uint32_t)>& onPass = {});

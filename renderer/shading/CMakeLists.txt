@@ -40,6 +40,12 @@ add_library(glint_scene_data STATIC scene_data.cpp)
 target_link_libraries(glint_scene_data PUBLIC glint_materials glint_accel PRIVATE glint_warnings)
 
 # Void-and-cluster blue-noise tiles and their text format (`glint blue-noise` writes them).
-add_library(glint_blue_noise STATIC blue_noise/void_and_cluster.cpp blue_noise/blue_noise_file.cpp)
+# The committed 64 x 64 tile is compiled in (storedBlueNoise) for the passes that sample it.
+set(blue_noise_tile ${CMAKE_CURRENT_SOURCE_DIR}/blue_noise/blue_noise_64.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${blue_noise_tile})
+file(READ ${blue_noise_tile} GLINT_BLUE_NOISE_TEXT)
+configure_file(blue_noise/stored_blue_noise.cpp.in stored_blue_noise.cpp @ONLY)
+add_library(glint_blue_noise STATIC blue_noise/void_and_cluster.cpp blue_noise/blue_noise_file.cpp
+                                    ${CMAKE_CURRENT_BINARY_DIR}/stored_blue_noise.cpp)
 target_link_libraries(glint_blue_noise PUBLIC glint_shading glint_core PRIVATE glint_warnings)
 add_subdirectory(bake)

@@ -1,7 +1,8 @@
 // Direct lighting of a surface for the hybrid renderer, split by light so each term can take
 // its visibility from a screen-space signal (denoised shadow and AO buffers) instead of rays of
-// its own. The BSDF, light sampling and pdfs are the path tracer's. The includer provides the
-// accessors of surface.glsl and lights.glsl.
+// its own. The BSDF, light sampling and pdfs are the path tracer's. With `specular` false the
+// terms leave out the specular reflection lobe, which the reflection pass renders instead. The
+// includer provides the accessors of surface.glsl and lights.glsl.
 #ifndef GLINT_SHADING_HYBRID_LIGHTING_GLSL
 #define GLINT_SHADING_HYBRID_LIGHTING_GLSL
 
@@ -10,20 +11,26 @@
 
 GLINT_SHADING_BEGIN
 
+// f of the lobes the lighting evaluates: all, or all but the specular reflection.
+GLINT_FN vec3 lightingBsdf(IN(Material) m, IN(vec3) woLocal, IN(vec3) wiLocal, bool specular) {
+    BsdfLobes f = evaluateBsdfLobes(m, woLocal, wiLocal);
+    return specular ? lobeSum(f) : f.diffuse + f.transmission;
+}
+
 // The sun as a point-like source of its disc's irradiance, towards `wo`, unshadowed.
-GLINT_FN vec3 sunLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo) {
+GLINT_FN vec3 sunLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, bool specular) {
     if (lights.probabilities.x <= 0.0f || lights.probabilities.y <= 0.0f)
         return vec3(0.0f);
     vec3 wi = vec3(lights.sunDirection);
     vec3 wiLocal = surfaceToLocal(s, wi);
-    vec3 f = evaluateBsdf(s.material, surfaceToLocal(s, wo), wiLocal);
+    vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, specular);
     // Radiance times the disc's solid angle: the irradiance of the disc the path tracer samples.
     return f * abs(wiLocal.z) * vec3(lights.sunRadiance) * lights.sunRadiance.w;
 }
 
 // One-sample estimate of the area lights' unshadowed contribution.
-GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s,
-                           IN(vec3) wo, IN(vec3) u) {
+GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo,
+                           IN(vec3) u, bool specular) {
     if (lights.probabilities.z < 0.5f)
         return vec3(0.0f);
     float share = 1.0f - lights.probabilities.x;
@@ -33,16 +40,39 @@ GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface
     if (!l.valid || l.pdf <= 0.0f)
         return vec3(0.0f);
     vec3 wiLocal = surfaceToLocal(s, l.direction);
-    vec3 f = evaluateBsdf(s.material, surfaceToLocal(s, wo), wiLocal);
+    vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, specular);
     return f * abs(wiLocal.z) * l.radiance * (share / l.pdf);
 }
 
 // One BSDF-sampled estimate of the environment's (sky without sun) unshadowed contribution.
-GLINT_FN vec3 skyLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, IN(vec3) u) {
-    BsdfSample b = sampleBsdf(s.material, surfaceToLocal(s, wo), u);
+GLINT_FN vec3 skyLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, IN(vec3) u,
+                          bool specular) {
+    vec3 woLocal = surfaceToLocal(s, wo);
+    BsdfSample b = sampleBsdf(s.material, woLocal, u);
     if (!b.valid)
         return vec3(0.0f);
-    return b.weight * environmentRadiance(lights, normalize(surfaceToWorld(s, b.wi)));
+    vec3 weight = specular ? b.weight
+                           : lightingBsdf(s.material, woLocal, b.wi, false) * (abs(b.wi.z) / b.pdf);
+    return weight * environmentRadiance(lights, normalize(surfaceToWorld(s, b.wi)));
+}
+
+// Light reaching the surface through its specular reflection lobe by one light sample (the
+// path tracer's light sampling), MIS-weighted against the reflection rays, which reach the same
+// lights themselves (path_tracer.glsl's firstRayPdf). `visibility`: the sun's, the area lights'
+// and the sky's (shadow and AO signals). A near-mirror shows the sun disc through its rays, a
+// rough surface its highlight through this sample.
+GLINT_FN vec3 specularLightSample(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s,
+                                  IN(vec3) wo, IN(vec3) u, IN(vec3) visibility) {
+    LightSample l = sampleLight(GLINT_SCENE_ARGS lights, s.position, u);
+    if (!l.valid || l.pdf <= 0.0f)
+        return vec3(0.0f);
+    vec3 woLocal = surfaceToLocal(s, wo);
+    vec3 wiLocal = surfaceToLocal(s, l.direction);
+    vec3 f = evaluateBsdfLobes(s.material, woLocal, wiLocal).specular;
+    float weight = powerHeuristic(l.pdf, specularReflectionPdf(s.material, woLocal, wiLocal));
+    float visible =
+        !l.distant ? visibility.y : (insideSun(lights, l.direction) ? visibility.x : visibility.z);
+    return f * abs(wiLocal.z) * l.radiance * (weight * visible / l.pdf);
 }
 
 GLINT_SHADING_END

@@ -32,8 +32,8 @@ GLINT_FN bool insideSun(IN(SceneLights) lights, IN(vec3) direction) {
 // Radiance of the environment (sky or constant) without the sun disc.
 GLINT_FN vec3 environmentRadiance(IN(SceneLights) lights, IN(vec3) direction) {
     if (lights.probabilities.w > 0.5f) {
-        GradientSky sky = GradientSky(vec3(lights.skyZenith), vec3(lights.skyHorizon),
-                                      vec3(lights.skyGround));
+        GradientSky sky =
+            GradientSky(vec3(lights.skyZenith), vec3(lights.skyHorizon), vec3(lights.skyGround));
         return gradientSkyRadiance(sky, direction);
     }
     return vec3(lights.environment);
@@ -72,6 +72,16 @@ GLINT_FN float areaLightPdf(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(vec3) 
            distanceSquared / cosLight;
 }
 
+// A direction uniformly inside the sun's cone: density 1 / sunRadiance.w (its solid angle).
+GLINT_FN vec3 sampleSunDirection(IN(SceneLights) lights, IN(vec2) u) {
+    vec3 sun = vec3(lights.sunDirection);
+    vec3 t;
+    vec3 b;
+    orthonormalBasis(sun, t, b);
+    vec3 local = sampleUniformCone(u, lights.sunDirection.w);
+    return normalize(local.x * t + local.y * b + local.z * sun);
+}
+
 GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(vec3) point,
                                  IN(vec3) u) {
     LightSample s;
@@ -86,12 +96,7 @@ GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(v
         float v = u.x / lights.probabilities.x;
         vec3 direction;
         if (v < lights.probabilities.y) {
-            vec3 sun = vec3(lights.sunDirection);
-            vec3 t;
-            vec3 b;
-            orthonormalBasis(sun, t, b);
-            vec3 local = sampleUniformCone(vec2(u.y, u.z), lights.sunDirection.w);
-            direction = normalize(local.x * t + local.y * b + local.z * sun);
+            direction = sampleSunDirection(lights, vec2(u.y, u.z));
         } else {
             direction = sampleUniformSphere(vec2(u.y, u.z));
         }

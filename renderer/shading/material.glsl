@@ -36,8 +36,9 @@ GLINT_FN float iorAboveLayer(IN(Material) m, uint layer) {
 
 // Estimated share of the reflection from wo that each layer produces (wo in the mirrored frame):
 // a coat's Fresnel reflectance, a base's lobe reflectance, each times the transmittance of the
-// coats above it (wi assumed along the normal for the way out).
-GLINT_FN vec4 layerSelectionProbabilities(IN(Material) m, IN(vec3) wo) {
+// coats above it (wi assumed along the normal for the way out). `reflectionOnly` counts only the
+// base's specular reflection, for sampling the specular lobes alone.
+GLINT_FN vec4 layerSelectionProbabilities(IN(Material) m, IN(vec3) wo, bool reflectionOnly) {
     vec4 masses = vec4(0.0f);
     uint base = baseLayerIndex(m);
     float visibility = 1.0f;
@@ -52,7 +53,9 @@ GLINT_FN vec4 layerSelectionProbabilities(IN(Material) m, IN(vec3) wo) {
         }
         iorAbove = iorBelowCoat(coat, iorAbove);
     }
-    masses[base] = visibility * baseMass(m.layers[base], iorAbove, wo.z);
+    MaterialLayer baseLayer = m.layers[base];
+    masses[base] = visibility * (reflectionOnly ? baseReflectionMass(baseLayer, iorAbove, wo.z)
+                                                : baseMass(baseLayer, iorAbove, wo.z));
     float total = dot(masses, vec4(1.0f));
     return total > 0.0f ? masses / total : vec4(0.0f);
 }
@@ -60,28 +63,28 @@ GLINT_FN vec4 layerSelectionProbabilities(IN(Material) m, IN(vec3) wo) {
 GLINT_FN float layerSelectionProbability(IN(Material) m, IN(vec3) wo, uint layer) {
     if (layer >= layerCount(m))
         return 0.0f;
-    return layerSelectionProbabilities(m, mirrorZ(wo, materialSide(m, wo)))[layer];
+    return layerSelectionProbabilities(m, mirrorZ(wo, materialSide(m, wo)), false)[layer];
 }
 
-// f(wo, wi) without the cosine.
-GLINT_FN vec3 evaluateBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
+// f(wo, wi) without the cosine, lobe by lobe.
+GLINT_FN BsdfLobes evaluateBsdfLobes(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
     float side = materialSide(m, woIn);
     vec3 wo = mirrorZ(woIn, side);
     vec3 wi = mirrorZ(wiIn, side);
+    BsdfLobes lobes = noLobes();
     if (wo.z == 0.0f || wi.z == 0.0f)
-        return vec3(0.0f);
+        return lobes;
     // Coats lie on the outside of glass; an opaque (thin) stack is coated on both faces.
     bool woCrosses = wo.z > 0.0f;
     bool wiCrosses = wi.z > 0.0f || !materialIsTransmissive(m);
     uint base = baseLayerIndex(m);
-    vec3 f = vec3(0.0f);
     vec3 weight = vec3(1.0f);
     float iorAbove = 1.0f;
     for (uint i = 0u; i < base; ++i) {
         MaterialLayer coat = m.layers[i];
         float c = coatCoverage(coat);
         if (wo.z > 0.0f && wi.z > 0.0f)
-            f += weight * (c * coatReflection(coat, iorAbove, wo, wi));
+            lobes.specular += weight * (c * coatReflection(coat, iorAbove, wo, wi));
         vec3 crossing = vec3(1.0f);
         if (woCrosses)
             crossing *= coatCrossing(coat, iorAbove, abs(wo.z));
@@ -90,7 +93,16 @@ GLINT_FN vec3 evaluateBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
         weight *= vec3(1.0f - c) + c * crossing;
         iorAbove = iorBelowCoat(coat, iorAbove);
     }
-    return f + weight * evaluateBase(m.layers[base], iorAbove, wo, wi);
+    BsdfLobes below = scaledLobes(evaluateBaseLobes(m.layers[base], iorAbove, wo, wi), weight);
+    lobes.diffuse = below.diffuse;
+    lobes.specular += below.specular;
+    lobes.transmission = below.transmission;
+    return lobes;
+}
+
+// f(wo, wi) without the cosine.
+GLINT_FN vec3 evaluateBsdf(IN(Material) m, IN(vec3) wo, IN(vec3) wi) {
+    return lobeSum(evaluateBsdfLobes(m, wo, wi));
 }
 
 GLINT_FN float bsdfPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
@@ -99,7 +111,7 @@ GLINT_FN float bsdfPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
     vec3 wi = mirrorZ(wiIn, side);
     if (wo.z == 0.0f || wi.z == 0.0f)
         return 0.0f;
-    vec4 probabilities = layerSelectionProbabilities(m, wo);
+    vec4 probabilities = layerSelectionProbabilities(m, wo, false);
     uint base = baseLayerIndex(m);
     float pdf = 0.0f;
     for (uint i = 0u; i < base; ++i)
@@ -107,19 +119,29 @@ GLINT_FN float bsdfPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
     return pdf + probabilities[base] * basePdf(m.layers[base], iorAboveLayer(m, base), wo, wi);
 }
 
-GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
+GLINT_FN BsdfSample invalidBsdfSample() {
     BsdfSample s;
     s.wi = vec3(0.0f);
     s.pdf = 0.0f;
     s.weight = vec3(0.0f);
     s.valid = false;
-    float side = materialSide(m, woIn);
-    vec3 wo = mirrorZ(woIn, side);
-    if (wo.z == 0.0f)
-        return s;
-    vec4 probabilities = layerSelectionProbabilities(m, wo);
-    // Pick a layer with u.x; the last layer with non-zero probability absorbs rounding.
-    uint count = layerCount(m);
+    return s;
+}
+
+// A sample of direction wi drawn with density pdf > 0 from a lobe whose f is `f`.
+GLINT_FN BsdfSample validBsdfSample(IN(vec3) wi, float pdf, IN(vec3) f) {
+    BsdfSample s;
+    s.wi = wi;
+    s.pdf = pdf;
+    s.weight = f * (abs(wi.z) / pdf);
+    s.valid = true;
+    return s;
+}
+
+// The layer whose interval of the cumulative selection probabilities holds u (kMaxLayers when
+// every probability is zero; the last layer with non-zero probability absorbs rounding), and
+// u's position inside that interval, a fresh uniform.
+GLINT_FN uint pickLayer(IN(vec4) probabilities, uint count, float u, OUT(float) choice) {
     uint chosen = kMaxLayers;
     float lower = 0.0f;
     float cumulative = 0.0f;
@@ -129,13 +151,25 @@ GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
         chosen = i;
         lower = cumulative;
         cumulative += probabilities[i];
-        if (u.x < cumulative)
+        if (u < cumulative)
             break;
     }
+    choice = chosen == kMaxLayers
+                 ? 0.0f
+                 : clamp((u - lower) / probabilities[chosen], 0.0f, kOneMinusEpsilon);
+    return chosen;
+}
+
+GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
+    BsdfSample s = invalidBsdfSample();
+    float side = materialSide(m, woIn);
+    vec3 wo = mirrorZ(woIn, side);
+    if (wo.z == 0.0f)
+        return s;
+    float choice;
+    uint chosen = pickLayer(layerSelectionProbabilities(m, wo, false), layerCount(m), u.x, choice);
     if (chosen == kMaxLayers)
         return s;
-    // The position of u.x inside the chosen interval is a fresh uniform for the lobe choice.
-    float choice = clamp((u.x - lower) / probabilities[chosen], 0.0f, kOneMinusEpsilon);
     vec2 uDirection = vec2(u.y, u.z);
     MaterialLayer layer = m.layers[chosen];
     vec3 wi = chosen < baseLayerIndex(m)
@@ -143,13 +177,52 @@ GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
                   : sampleBase(layer, iorAboveLayer(m, chosen), wo, choice, uDirection);
     if (wi.z == 0.0f)
         return s;
-    s.wi = mirrorZ(wi, side);
-    s.pdf = bsdfPdf(m, woIn, s.wi);
-    if (!(s.pdf > 0.0f))
+    wi = mirrorZ(wi, side);
+    float pdf = bsdfPdf(m, woIn, wi);
+    return pdf > 0.0f ? validBsdfSample(wi, pdf, evaluateBsdf(m, woIn, wi)) : s;
+}
+
+// ---- The specular lobes alone ----
+// One direction for the stack's specular reflection (what the hybrid frame traces as
+// reflections): a layer picked by its estimated reflection, then that layer's GGX reflection;
+// the pdf sums every layer's. Glass reflects from either side, opaque stacks from their side.
+
+GLINT_FN float specularReflectionPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
+    float side = materialSide(m, woIn);
+    vec3 wo = mirrorZ(woIn, side);
+    vec3 wi = mirrorZ(wiIn, side);
+    // Inside glass the reflection lobe lies below; mirror once more so it is above.
+    float inside = wo.z < 0.0f ? -1.0f : 1.0f;
+    wo = mirrorZ(wo, inside);
+    wi = mirrorZ(wi, inside);
+    if (wo.z <= 0.0f || wi.z <= 0.0f)
+        return 0.0f;
+    vec4 probabilities = layerSelectionProbabilities(m, mirrorZ(wo, inside), true);
+    float pdf = 0.0f;
+    for (uint i = 0u; i < layerCount(m); ++i)
+        pdf += probabilities[i] * ggxReflectionPdf(wo, wi, layerAlpha(m.layers[i]));
+    return pdf;
+}
+
+// `weight` is the specular lobe's f |cos| / pdf.
+GLINT_FN BsdfSample sampleSpecularReflection(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
+    BsdfSample s = invalidBsdfSample();
+    float side = materialSide(m, woIn);
+    vec3 wo = mirrorZ(woIn, side);
+    if (wo.z == 0.0f)
         return s;
-    s.weight = evaluateBsdf(m, woIn, s.wi) * (abs(s.wi.z) / s.pdf);
-    s.valid = true;
-    return s;
+    float choice;
+    uint chosen = pickLayer(layerSelectionProbabilities(m, wo, true), layerCount(m), u.x, choice);
+    if (chosen == kMaxLayers)
+        return s;
+    float inside = wo.z < 0.0f ? -1.0f : 1.0f;
+    vec3 wi =
+        sampleGgxReflection(mirrorZ(wo, inside), layerAlpha(m.layers[chosen]), vec2(u.y, u.z));
+    if (wi.z <= 0.0f)
+        return s;
+    wi = mirrorZ(mirrorZ(wi, inside), side);
+    float pdf = specularReflectionPdf(m, woIn, wi);
+    return pdf > 0.0f ? validBsdfSample(wi, pdf, evaluateBsdfLobes(m, woIn, wi).specular) : s;
 }
 
 GLINT_SHADING_END

@@ -9,6 +9,36 @@
 
 GLINT_SHADING_BEGIN
 
+// f(wo, wi) split by the kind of scattering: Lambert reflection; glossy and mirror reflection
+// (coats, conductors, the metal part of a Diffuse base, glass's Fresnel reflection); light sent
+// through the surface (refraction, translucency). The path tracers split their estimate at the
+// first vertex by these lobes, and the hybrid frame renders the specular one as reflections.
+struct BsdfLobes {
+    vec3 diffuse;
+    vec3 specular;
+    vec3 transmission;
+};
+
+GLINT_FN BsdfLobes noLobes() {
+    BsdfLobes lobes;
+    lobes.diffuse = vec3(0.0f);
+    lobes.specular = vec3(0.0f);
+    lobes.transmission = vec3(0.0f);
+    return lobes;
+}
+
+GLINT_FN vec3 lobeSum(IN(BsdfLobes) lobes) {
+    return lobes.diffuse + lobes.specular + lobes.transmission;
+}
+
+GLINT_FN BsdfLobes scaledLobes(IN(BsdfLobes) lobes, IN(vec3) factor) {
+    BsdfLobes scaled;
+    scaled.diffuse = lobes.diffuse * factor;
+    scaled.specular = lobes.specular * factor;
+    scaled.transmission = lobes.transmission * factor;
+    return scaled;
+}
+
 // ---- Coats ----
 
 GLINT_FN float coatCoverage(IN(MaterialLayer) coat) {
@@ -60,8 +90,8 @@ GLINT_FN float coatReflection(IN(MaterialLayer) coat, float iorAbove, IN(vec3) w
 // part uses the latter with F0 = albedo.
 GLINT_FN vec3 conductorFresnel(IN(MaterialLayer) layer, float iorAbove, float cosOutside) {
     if (layer.conductorK.w > 0.5f)
-        return fresnelConductor(refractedCosine(cosOutside, iorAbove),
-                                vec3(layer.color) / iorAbove, vec3(layer.conductorK) / iorAbove);
+        return fresnelConductor(refractedCosine(cosOutside, iorAbove), vec3(layer.color) / iorAbove,
+                                vec3(layer.conductorK) / iorAbove);
     return fresnelSchlick(vec3(layer.color), cosOutside);
 }
 
@@ -71,7 +101,9 @@ GLINT_FN float specularShare(IN(MaterialLayer) layer) {
     return layerKind(layer) == kLayerConductor ? 1.0f : clamp(layer.base.x, 0.0f, 1.0f);
 }
 
-GLINT_FN float translucency(IN(MaterialLayer) layer) { return clamp(layer.base.y, 0.0f, 1.0f); }
+GLINT_FN float translucency(IN(MaterialLayer) layer) {
+    return clamp(layer.base.y, 0.0f, 1.0f);
+}
 
 // Relative index of a Dielectric base seen from the side of wo. It is taken against the outside
 // medium even under coats: parallel layers do not change where refracted light goes (Snell's
@@ -93,33 +125,43 @@ GLINT_FN vec3 opaqueBaseLobeMasses(IN(MaterialLayer) layer, float iorAbove, floa
 }
 
 // wo.z > 0 for opaque bases (the caller mirrors the frame).
-GLINT_FN vec3 evaluateBase(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, IN(vec3) wi) {
+GLINT_FN BsdfLobes evaluateBaseLobes(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo,
+                                     IN(vec3) wi) {
+    BsdfLobes lobes = noLobes();
     float alpha = layerAlpha(layer);
     if (layerKind(layer) == kLayerDielectric) {
         float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        return vec3(dielectricBsdf(mirrorZ(wo, side), mirrorZ(wi, side),
-                                   dielectricEta(layer, wo.z), alpha));
+        vec3 f = vec3(dielectricBsdf(mirrorZ(wo, side), mirrorZ(wi, side),
+                                     dielectricEta(layer, wo.z), alpha));
+        if (wo.z * wi.z > 0.0f)
+            lobes.specular = f;
+        else
+            lobes.transmission = f;
+        return lobes;
     }
-    vec3 f = vec3(0.0f);
     float specular = specularShare(layer);
     if (wi.z > 0.0f && specular > 0.0f) {
         vec3 h = normalize(wo + wi);
-        f += specular * conductorFresnel(layer, iorAbove, dot(wo, h)) *
-             ggxReflection(wo, wi, h, alpha);
+        lobes.specular = specular * conductorFresnel(layer, iorAbove, dot(wo, h)) *
+                         ggxReflection(wo, wi, h, alpha);
     }
     if (layerKind(layer) == kLayerDiffuse) {
         float t = translucency(layer);
-        f += (1.0f - specular) * (wi.z > 0.0f ? 1.0f - t : t) * kInvPi * vec3(layer.color);
+        vec3 lambert = (1.0f - specular) * kInvPi * vec3(layer.color);
+        if (wi.z > 0.0f)
+            lobes.diffuse = (1.0f - t) * lambert;
+        else
+            lobes.transmission = t * lambert;
     }
-    return f;
+    return lobes;
 }
 
 GLINT_FN float basePdf(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, IN(vec3) wi) {
     float alpha = layerAlpha(layer);
     if (layerKind(layer) == kLayerDielectric) {
         float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        return dielectricBsdfPdf(mirrorZ(wo, side), mirrorZ(wi, side),
-                                 dielectricEta(layer, wo.z), alpha);
+        return dielectricBsdfPdf(mirrorZ(wo, side), mirrorZ(wi, side), dielectricEta(layer, wo.z),
+                                 alpha);
     }
     vec3 masses = opaqueBaseLobeMasses(layer, iorAbove, wo.z);
     float total = masses.x + masses.y + masses.z;
@@ -135,8 +177,8 @@ GLINT_FN vec3 sampleBase(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, f
     float alpha = layerAlpha(layer);
     if (layerKind(layer) == kLayerDielectric) {
         float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        vec3 wi = sampleDielectricBsdf(mirrorZ(wo, side), dielectricEta(layer, wo.z),
-                                       alpha, choice, u);
+        vec3 wi =
+            sampleDielectricBsdf(mirrorZ(wo, side), dielectricEta(layer, wo.z), alpha, choice, u);
         return mirrorZ(wi, side);
     }
     vec3 masses = opaqueBaseLobeMasses(layer, iorAbove, wo.z);
@@ -146,6 +188,14 @@ GLINT_FN vec3 sampleBase(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, f
         return sampleGgxReflection(wo, alpha, u);
     vec3 wi = sampleCosineHemisphere(u);
     return (pick < masses.z + masses.x || masses.y <= 0.0f) ? wi : mirrorZ(wi, -1.0f);
+}
+
+// Estimated reflectance of a base's specular reflection alone from wo (the frame mirrored for
+// opaque bases; glass seen from either side).
+GLINT_FN float baseReflectionMass(IN(MaterialLayer) layer, float iorAbove, float woZ) {
+    if (layerKind(layer) == kLayerDielectric)
+        return fresnelDielectric(abs(woZ), dielectricEta(layer, woZ));
+    return opaqueBaseLobeMasses(layer, iorAbove, woZ).z;
 }
 
 GLINT_FN float baseMass(IN(MaterialLayer) layer, float iorAbove, float cosO) {

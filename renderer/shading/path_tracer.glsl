@@ -20,19 +20,23 @@ GLINT_FN vec3 nextFloat3(INOUT(Rng) rng) {
     return vec3(x, y, z);
 }
 
-GLINT_FN bool isBlack(IN(vec3) c) { return c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f; }
+GLINT_FN bool isBlack(IN(vec3) c) {
+    return c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f;
+}
 
-// Light arriving at `surface` towards `wo` by next-event estimation, MIS-weighted.
-GLINT_FN vec3 directLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) surface,
-                          IN(vec3) wo, INOUT(Rng) rng, INOUT(uint) rays) {
+// Light arriving at `surface` towards `wo` by next-event estimation, lobe by lobe; MIS-weighted
+// against BSDF sampling when the caller also follows BSDF samples into lights
+// (`misWeighted`), else the whole estimate.
+GLINT_FN BsdfLobes directLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) surface,
+                               IN(vec3) wo, INOUT(Rng) rng, INOUT(uint) rays, bool misWeighted) {
     LightSample light = sampleLight(GLINT_SCENE_ARGS lights, surface.position, nextFloat3(rng));
     if (!light.valid || isBlack(light.radiance))
-        return vec3(0.0f);
+        return noLobes();
     vec3 woLocal = surfaceToLocal(surface, wo);
     vec3 wiLocal = surfaceToLocal(surface, light.direction);
-    vec3 f = evaluateBsdf(surface.material, woLocal, wiLocal);
-    if (isBlack(f))
-        return vec3(0.0f);
+    BsdfLobes f = evaluateBsdfLobes(surface.material, woLocal, wiLocal);
+    if (isBlack(lobeSum(f)))
+        return noLobes();
     Ray shadow;
     shadow.origin = surfaceSpawnOrigin(surface, light.direction);
     shadow.tMin = 0.0f;
@@ -40,47 +44,118 @@ GLINT_FN vec3 directLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface)
     shadow.tMax = light.distant ? light.distance : light.distance * (1.0f - 1e-4f);
     rays++;
     if (GLINT_TRACE_ANY(shadow))
-        return vec3(0.0f);
-    float weight = powerHeuristic(light.pdf, bsdfPdf(surface.material, woLocal, wiLocal));
-    return f * abs(wiLocal.z) * light.radiance * (weight / light.pdf);
+        return noLobes();
+    float weight =
+        misWeighted ? powerHeuristic(light.pdf, bsdfPdf(surface.material, woLocal, wiLocal)) : 1.0f;
+    return scaledLobes(f, abs(wiLocal.z) * light.radiance * (weight / light.pdf));
 }
 
-// One path's estimate of the radiance arriving along `ray`; `rays` counts rays traced.
-GLINT_FN vec3 traceRadiance(GLINT_SCENE_PARAMS IN(Ray) cameraRay, INOUT(Rng) rng, uint maxDepth,
-                            INOUT(uint) rays) {
+// One path's estimate split at its first vertex (x1), into components that sum to the whole:
+// `direct` is emission at x1 (or the environment a camera ray escapes to) plus light reaching x1
+// straight from a light through its diffuse lobe; `gi` is the rest of what its diffuse lobe
+// scatters (two or more bounces); `reflections` and `transmission` are everything its specular
+// and transmission lobes scatter.
+struct PathRadiance {
+    vec3 direct;
+    vec3 reflections;
+    vec3 gi;
+    vec3 transmission;
+    float firstDistance; // along the first ray to x1; kDistantLight when it escapes
+};
+
+GLINT_FN vec3 pathTotal(IN(PathRadiance) p) {
+    return p.direct + p.reflections + p.gi + p.transmission;
+}
+
+// Each lobe's share of f, channel by channel (0 where f is).
+GLINT_FN BsdfLobes lobeShares(IN(BsdfLobes) f) {
+    vec3 total = lobeSum(f);
+    vec3 inverse =
+        vec3(total.x > 0.0f ? 1.0f / total.x : 0.0f, total.y > 0.0f ? 1.0f / total.y : 0.0f,
+             total.z > 0.0f ? 1.0f / total.z : 0.0f);
+    return scaledLobes(f, inverse);
+}
+
+// Books `c`, found beyond x1, under the lobe of x1 that the path left by (`shares`); light
+// reached straight from x1 through its diffuse lobe is direct light, not GI.
+GLINT_FN void addBeyondFirstVertex(INOUT(PathRadiance) p, IN(BsdfLobes) shares, IN(vec3) c,
+                                   bool straightFromFirstVertex) {
+    if (straightFromFirstVertex)
+        p.direct += c * shares.diffuse;
+    else
+        p.gi += c * shares.diffuse;
+    p.reflections += c * shares.specular;
+    p.transmission += c * shares.transmission;
+}
+
+// One path's estimate of the radiance arriving along `ray`, by component; `rays` counts rays
+// traced. `firstRayPdf` is the density `ray` was sampled with where the caller also samples
+// lights towards its origin (a reflection ray), so the lights it reaches are MIS-weighted; 0
+// for a camera ray.
+GLINT_FN PathRadiance traceRadiance(GLINT_SCENE_PARAMS IN(Ray) cameraRay, INOUT(Rng) rng,
+                                    uint maxDepth, INOUT(uint) rays, float firstRayPdf) {
     SceneLights lights = GLINT_LIGHTS();
     Ray ray = cameraRay;
-    vec3 radiance = vec3(0.0f);
+    PathRadiance radiance;
+    radiance.direct = vec3(0.0f);
+    radiance.reflections = vec3(0.0f);
+    radiance.gi = vec3(0.0f);
+    radiance.transmission = vec3(0.0f);
+    radiance.firstDistance = kDistantLight;
+    BsdfLobes shares = noLobes(); // of x1's lobes in the path's throughput, from x2 on
     vec3 throughput = vec3(1.0f);
-    float previousBsdfPdf = 0.0f; // 0 at the camera: nothing to weigh against
+    float previousBsdfPdf = firstRayPdf; // 0 at the camera: nothing to weigh against
     vec3 previousPosition = ray.origin;
     for (uint depth = 0u; depth < maxDepth; ++depth) {
         Hit hit = GLINT_TRACE_CLOSEST(ray);
         rays++;
         if (hit.instance == kNoHit) {
-            float weight = previousBsdfPdf > 0.0f
-                               ? powerHeuristic(previousBsdfPdf, distantLightPdf(lights, ray.direction))
-                               : 1.0f;
-            radiance += throughput * escapedRadiance(lights, ray.direction) * weight;
+            float weight =
+                previousBsdfPdf > 0.0f
+                    ? powerHeuristic(previousBsdfPdf, distantLightPdf(lights, ray.direction))
+                    : 1.0f;
+            vec3 c = throughput * escapedRadiance(lights, ray.direction) * weight;
+            if (depth == 0u)
+                radiance.direct += c;
+            else
+                addBeyondFirstVertex(radiance, shares, c, depth == 1u);
             break;
         }
+        if (depth == 0u)
+            radiance.firstDistance = hit.t;
         Surface surface = surfaceAt(GLINT_SCENE_ARGS ray, hit);
         // Leaving a glass object from inside: the segment crossed its absorbing interior.
         if (surface.transmissive && dot(ray.direction, surface.geometricNormal) > 0.0f)
             throughput *= interiorTransmittance(surface.material, hit.t);
-        if (surface.emitting) {
-            float lightPdf = areaLightPdf(GLINT_SCENE_ARGS lights, previousPosition,
-                                          surface.position, surface.geometricNormal,
-                                          surface.emissiveIndex);
-            float weight = previousBsdfPdf > 0.0f ? powerHeuristic(previousBsdfPdf, lightPdf) : 1.0f;
-            radiance += throughput * surface.emission * weight;
-        }
         vec3 wo = -normalize(ray.direction);
-        radiance += throughput * directLight(GLINT_SCENE_ARGS lights, surface, wo, rng, rays);
+        if (surface.emitting) {
+            float lightPdf =
+                areaLightPdf(GLINT_SCENE_ARGS lights, previousPosition, surface.position,
+                             surface.geometricNormal, surface.emissiveIndex);
+            float weight =
+                previousBsdfPdf > 0.0f ? powerHeuristic(previousBsdfPdf, lightPdf) : 1.0f;
+            vec3 c = throughput * surface.emission * weight;
+            if (depth == 0u)
+                radiance.direct += c;
+            else
+                addBeyondFirstVertex(radiance, shares, c, depth == 1u);
+        }
+        BsdfLobes light = directLight(GLINT_SCENE_ARGS lights, surface, wo, rng, rays, true);
+        if (depth == 0u) {
+            light = scaledLobes(light, throughput);
+            radiance.direct += light.diffuse;
+            radiance.reflections += light.specular;
+            radiance.transmission += light.transmission;
+        } else {
+            addBeyondFirstVertex(radiance, shares, throughput * lobeSum(light), false);
+        }
 
-        BsdfSample bsdf = sampleBsdf(surface.material, surfaceToLocal(surface, wo), nextFloat3(rng));
+        vec3 woLocal = surfaceToLocal(surface, wo);
+        BsdfSample bsdf = sampleBsdf(surface.material, woLocal, nextFloat3(rng));
         if (!bsdf.valid || isBlack(bsdf.weight))
             break;
+        if (depth == 0u)
+            shares = lobeShares(evaluateBsdfLobes(surface.material, woLocal, bsdf.wi));
         throughput *= bsdf.weight;
         vec3 direction = normalize(surfaceToWorld(surface, bsdf.wi));
         previousBsdfPdf = bsdf.pdf;

@@ -25,10 +25,12 @@ add_executable(gpu_tests
   gpu/hybrid_test.cpp
   gpu/pass_counters_test.cpp
   gpu/pass_graph_test.cpp
+  gpu/reflections_test.cpp
+  gpu/hybrid_render.cpp
   gpu/test_pass/copy_pass.cpp)
 glint_add_shaders(gpu_tests gpu/pattern.comp gpu/busy.comp gpu/test_pass/copy_target.comp)
-target_link_libraries(gpu_tests PRIVATE glint_pipeline glint_reference glint_scene GTest::gtest_main
-                      glint_warnings)
+target_link_libraries(gpu_tests PRIVATE glint_pipeline glint_reference glint_scene glint_materials
+                      GTest::gtest_main glint_warnings)
 target_compile_definitions(gpu_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gpu_tests PROPERTIES LABELS gpu ENVIRONMENT GLINT_VALIDATION=1
                      DISCOVERY_MODE PRE_TEST)

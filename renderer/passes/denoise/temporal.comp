@@ -22,33 +22,7 @@ layout(push_constant) uniform Parameters {
     uint historyValid;
 } parameters;
 
-// History at a continuous pixel position from the bilinear taps that see the same surface.
-bool reprojectHistory(vec2 position, vec3 normal, float expectedDepth, out vec4 value) {
-    vec2 base = floor(position - 0.5);
-    vec2 f = position - 0.5 - base;
-    value = vec4(0.0);
-    float weightSum = 0.0;
-    for (int i = 0; i < 4; ++i) {
-        ivec2 offset = ivec2(i & 1, i >> 1);
-        ivec2 tap = ivec2(base) + offset;
-        if (any(lessThan(tap, ivec2(0))) || any(greaterThanEqual(tap, frameSize())))
-            continue;
-        vec4 previous = imageLoad(previousNormalDepth, tap);
-        bool sameSurface = previous.w > 0.0 &&
-                           abs(previous.w - expectedDepth) < 0.05 * expectedDepth &&
-                           dot(previous.xyz, normal) > 0.9;
-        vec4 h = imageLoad(history, tap);
-        if (!sameSurface || h.w <= 0.0)
-            continue;
-        float w = (offset.x == 1 ? f.x : 1.0 - f.x) * (offset.y == 1 ? f.y : 1.0 - f.y);
-        value += w * h;
-        weightSum += w;
-    }
-    if (weightSum < 1e-3)
-        return false;
-    value /= weightSum;
-    return true;
-}
+#include "passes/common/reprojection.glsl"
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);

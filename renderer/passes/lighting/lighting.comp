@@ -15,6 +15,9 @@ layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D shado
 layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D occlusion;
 layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform writeonly image2D hdrColor;
 
+// 0 when the reflection pass renders the specular reflection lobe.
+layout(constant_id = 0) const uint kSpecular = 1u;
+
 layout(push_constant) uniform Parameters {
     uvec4 samples; // x: area-light samples, y: sky samples
 } parameters;
@@ -39,15 +42,18 @@ void main() {
     Rng rng = makeRng(uint(pixel.y * frameSize().x + pixel.x), frame.frame.x,
                       frame.frame.y ^ kLightingStream);
     vec3 radiance = s.emitting ? s.emission : vec3(0.0);
-    radiance += sunLighting(lights, s, wo) * shadow.x;
+    bool specular = kSpecular != 0u;
+    radiance += sunLighting(lights, s, wo, specular) * shadow.x;
     vec3 area = vec3(0.0);
     for (uint i = 0u; i < parameters.samples.x; ++i)
-        area += areaLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)));
+        area += areaLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),
+                             specular);
     if (parameters.samples.x > 0u)
         radiance += area / float(parameters.samples.x) * shadow.y;
     vec3 sky = vec3(0.0);
     for (uint i = 0u; i < parameters.samples.y; ++i)
-        sky += skyLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)));
+        sky += skyLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),
+                           specular);
     if (parameters.samples.y > 0u)
         radiance += sky / float(parameters.samples.y) * ao;
     imageStore(hdrColor, pixel, vec4(radiance, 1.0));

@@ -12,7 +12,8 @@ public:
     LightingPass(gpu::Context& gpu, const Settings& settings)
         : stage_(gpu, passes_lighting_lighting_comp,
                  {"gbuffer.visibility", "shadows.visibility", "ao.visibility", kColorTarget},
-                 {.pushConstantBytes = sizeof(glm::uvec4)})
+                 {.pushConstantBytes = sizeof(glm::uvec4),
+                  .specialization = {settings.getBool("reflections") ? 0u : 1u}})
         , samples_(static_cast<std::uint32_t>(settings.getInt("lighting.area_samples")),
                    static_cast<std::uint32_t>(settings.getInt("lighting.sky_samples")), 0u, 0u) {}
 
@@ -30,7 +31,8 @@ private:
 PassRegistration registration() {
     return {
         "lighting",
-        "direct lighting of the layered materials: sun, area lights, sky, emission",
+        "direct lighting of the layered materials: sun, area lights, sky, emission (without the "
+        "specular reflection lobe while the reflection pass renders it)",
         frames::kHybrid,
         false,
         {.creates = {},

@@ -44,7 +44,7 @@ void main() {
                                   y * parameters.up.xyz);
         ray.tMax = kDistantLight;
         uint rays = 0u;
-        vec3 value = traceRadiance(ray, rng, parameters.samples.w, rays);
+        vec3 value = pathTotal(traceRadiance(ray, rng, parameters.samples.w, rays, 0.0));
         mean.w += 1.0;
         vec3 delta = value - mean.xyz;
         mean.xyz += delta / mean.w;

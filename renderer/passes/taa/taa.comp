@@ -25,6 +25,8 @@ layout(push_constant) uniform Parameters {
     uint historyValid;
 } parameters;
 
+#include "passes/common/reprojection.glsl"
+
 vec3 toYCoCg(vec3 c) {
     return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b,
                 -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
@@ -64,14 +66,6 @@ vec3 sampleHistory(vec2 position) {
     return value;
 }
 
-// Moves `value` along the line to the box centre until it lies inside the box.
-vec3 clipToBox(vec3 value, vec3 centre, vec3 halfSize) {
-    vec3 offset = value - centre;
-    vec3 units = abs(offset / max(halfSize, vec3(1e-6)));
-    float largest = max(units.x, max(units.y, units.z));
-    return largest > 1.0 ? centre + offset / largest : value;
-}
-
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (outsideFrame(pixel))
@@ -81,7 +75,8 @@ void main() {
     vec3 m2 = vec3(0.0);
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-            vec3 c = toYCoCg(imageLoad(current, clamp(pixel + ivec2(dx, dy), ivec2(0), frameSize() - 1)).rgb);
+            vec3 c = toYCoCg(
+                imageLoad(current, clamp(pixel + ivec2(dx, dy), ivec2(0), frameSize() - 1)).rgb);
             m1 += c;
             m2 += c * c;
         }

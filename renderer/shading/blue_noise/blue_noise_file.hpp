@@ -23,4 +23,7 @@ BlueNoiseTile parseBlueNoise(std::string_view text, const std::string& source);
 
 BlueNoiseTile readBlueNoise(const std::filesystem::path& path);
 
+// The tile committed as blue_noise_64.txt, compiled into the binary.
+BlueNoiseTile storedBlueNoise();
+
 } // namespace glint::shading

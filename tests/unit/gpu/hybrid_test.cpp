@@ -3,6 +3,7 @@
 // Embree reference.
 #include "../accel/test_geometry.hpp"
 #include "gpu_test_fixture.hpp"
+#include "hybrid_render.hpp"
 #include "image/compare.hpp"
 #include "image/image_io.hpp"
 #include "pipeline/frame_loop.hpp"
@@ -15,29 +16,6 @@
 using namespace glint;
 
 namespace {
-
-struct HybridRender {
-    image::Image hdr;
-    std::map<std::string, image::Image> targets;
-};
-
-HybridRender renderHybrid(gpu::Context& gpu, const scene::Scene& scene, vk::Extent2D extent,
-                          const std::vector<std::string>& assignments, std::uint32_t frames,
-                          const std::vector<std::string>& targets = {}) {
-    Settings settings = defaultSettings();
-    for (const std::string& assignment : assignments)
-        settings.assign(assignment);
-    FrameLoop loop(gpu, extent, settings, RenderMode::Hybrid, &scene);
-    loop.run({.frames = frames});
-    HybridRender render{loop.readHdrImage(), {}};
-    for (const std::string& name : targets) {
-        auto image = loop.readTarget(name);
-        if (!image)
-            throw std::runtime_error("no target " + name);
-        render.targets.emplace(name, std::move(*image));
-    }
-    return render;
-}
 
 scene::Material diffuse(glm::vec3 albedo) {
     scene::Material m;
@@ -148,7 +126,9 @@ TEST_F(GpuTest, DiffusePlaneUnderTheSunFollowsTheCosineLaw) {
         s.camera.target = {0.0f, 0.0f, 0.0f};
         s.camera.up = {0.0f, 0.0f, -1.0f};
         s.camera.verticalFovDegrees = 30.0f;
-        const image::Image image = renderHybrid(gpu(), s, {16, 16}, {}, 2).hdr;
+        // Reflections stay on: a Lambertian plane has no specular lobe for them to add.
+        const image::Image image =
+            renderHybrid(gpu(), s, {16, 16}, {}, 2).hdr.withChannels({"R", "G", "B"});
         const glm::vec3 expected = albedo / std::numbers::pi_v<float> * irradiance * cosine;
         for (std::size_t p = 0; p < image.pixelCount(); ++p)
             for (int c = 0; c < 3; ++c)
@@ -250,8 +230,8 @@ TEST_F(GpuTest, ScreenSpaceAoIsOneInTheOpenAndLowerInACorner) {
 TEST_F(GpuTest, TaaReducesEdgeAliasingAgainstASupersampledRender) {
     const scene::Scene scene = scene::loadScene("picapica");
     // Deterministic lighting (sun only, unshadowed): what differs is how edges are sampled.
-    const std::vector<std::string> base = {"shadows=0", "ao=0", "lighting.sky_samples=0",
-                                           "lighting.area_samples=0"};
+    const std::vector<std::string> base = {"shadows=0", "ao=0", "reflections=0",
+                                           "lighting.sky_samples=0", "lighting.area_samples=0"};
     auto with = [&](std::string extra) {
         std::vector<std::string> a = base;
         a.push_back(extra);

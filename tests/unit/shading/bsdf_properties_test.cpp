@@ -206,3 +206,59 @@ TEST(OpaqueStack, BackSideIsTheMirrorImageOfTheFront) {
 
 } // namespace
 } // namespace glint::shading::testing
+
+namespace glint::shading::testing {
+namespace {
+
+// The lobe split the path tracers and the reflection pass rely on: Lambert reflection is
+// diffuse, metal and coats and glass's reflection are specular, anything reaching the other side
+// is transmission.
+TEST(BsdfLobes, EachKindOfScatteringLandsInItsLobe) {
+    const glm::vec3 red(0.8f, 0.2f, 0.1f), gold(0.95f, 0.64f, 0.54f);
+    const glm::vec3 wo = viewAt(30), above = viewAt(-50), below = viewAt(40, true);
+    const BsdfLobes lambert = evaluateBsdfLobes(packStack({diffuseLayer(red)}), wo, above);
+    expectVectorsNear(lambert.diffuse, red * kInvPi, 1e-6f);
+    EXPECT_EQ(lambert.specular + lambert.transmission, glm::vec3(0.0f));
+
+    const Material sheet = packStack({diffuseLayer(red, 0.0f, 0.25f)});
+    expectVectorsNear(evaluateBsdfLobes(sheet, wo, below).transmission, 0.25f * red * kInvPi,
+                      1e-6f);
+    EXPECT_EQ(evaluateBsdfLobes(sheet, wo, below).diffuse, glm::vec3(0.0f));
+
+    const BsdfLobes metal = evaluateBsdfLobes(packStack({conductorLayer(gold, 0.4f)}), wo, above);
+    EXPECT_GT(metal.specular.x, 0.0f);
+    EXPECT_EQ(metal.diffuse + metal.transmission, glm::vec3(0.0f));
+
+    const Material coated = packStack({coatLayer(0.3f), diffuseLayer(red)});
+    const BsdfLobes coat = evaluateBsdfLobes(coated, wo, above);
+    EXPECT_GT(coat.specular.x, 0.0f);
+    EXPECT_GT(coat.diffuse.x, 0.0f);
+    EXPECT_LT(coat.diffuse.x, red.x * kInvPi) << "the coat's crossings dim the base";
+
+    const Material glass = packStack({glassLayer(0.3f)});
+    const BsdfLobes reflected = evaluateBsdfLobes(glass, wo, above);
+    // Snell: 30 degrees outside at index 1.5 refracts to 19.5 degrees on the far side.
+    const BsdfLobes refracted = evaluateBsdfLobes(glass, wo, viewAt(-19.5f, true));
+    EXPECT_GT(reflected.specular.x, 0.0f);
+    EXPECT_EQ(reflected.diffuse + reflected.transmission, glm::vec3(0.0f));
+    EXPECT_GT(refracted.transmission.x, 0.0f);
+    EXPECT_EQ(refracted.diffuse + refracted.specular, glm::vec3(0.0f));
+}
+
+TEST(BsdfLobes, EveryLobeIsFiniteAndNonNegative) {
+    for (const BsdfCase& c : samplingCases()) {
+        SCOPED_TRACE(c.name);
+        Rng rng = makeRng(43u, 47u, 53u);
+        for (int n = 0; n < 1000; ++n) {
+            const glm::vec3 wo = randomDirection(rng, n % 2 == 0);
+            const glm::vec3 wi = randomDirection(rng, n % 3 == 0);
+            const BsdfLobes lobes = evaluateBsdfLobes(c.material, wo, wi);
+            for (const glm::vec3& lobe : {lobes.diffuse, lobes.specular, lobes.transmission})
+                for (int k = 0; k < 3; ++k)
+                    ASSERT_TRUE(std::isfinite(lobe[k]) && lobe[k] >= 0.0f) << lobe[k];
+        }
+    }
+}
+
+} // namespace
+} // namespace glint::shading::testing

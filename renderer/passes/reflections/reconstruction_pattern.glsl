@@ -1,0 +1,50 @@
+// Which ray hits a full-resolution pixel reuses (GLSL and C++; tested in
+// tests/unit/gpu/reflections_test.cpp). At half resolution rays are traced at one pixel of each
+// 2x2 quad, a different one each frame. The reconstruction gathers from a disk of offsets split
+// into four disjoint sets; the four pixels of a quad always take four different sets (reusing the
+// same hits across a quad shows as blockiness), rotated per quad by its blue-noise value
+// thresholded into four classes.
+#ifndef GLINT_PASSES_REFLECTIONS_RECONSTRUCTION_PATTERN_GLSL
+#define GLINT_PASSES_REFLECTIONS_RECONSTRUCTION_PATTERN_GLSL
+
+#include "shading/prelude.glsl"
+
+GLINT_SHADING_BEGIN
+
+const uint kReconstructionSets = 4u;
+const uint kSamplesPerSet = 16u;
+
+// The full-resolution pixel that ray pixel `rayPixel` traces in frame `frame`. At half
+// resolution (`stride` 2) the quad's pixels take turns in the order (0,0), (1,1), (1,0), (0,1),
+// so every four frames each is traced once and consecutive frames sample opposite corners; at
+// full resolution (`stride` 1) every pixel traces its own.
+GLINT_FN ivec2 tracedPixel(IN(ivec2) rayPixel, uint frame, int stride) {
+    if (stride == 1)
+        return rayPixel;
+    uint k = frame & 3u;
+    ivec2 corner = ivec2(int(k == 1u || k == 2u), int(k == 1u || k == 3u));
+    return rayPixel * 2 + corner;
+}
+
+// The sample set of `pixel`, from its place in its quad and the quad's noise value in [0, 1).
+GLINT_FN uint reconstructionSet(IN(ivec2) pixel, float quadNoise) {
+    uint place = uint(pixel.x & 1) + 2u * uint(pixel.y & 1);
+    uint rotation = min(uint(quadNoise * float(kReconstructionSets)), kReconstructionSets - 1u);
+    return (place + rotation) % kReconstructionSets;
+}
+
+// Sample k of set `set`, in units of the disk's radius, turned by `angle` radians: point
+// 4k + set of a 64-point golden-angle (Vogel) spiral, whose points are evenly spread over the
+// disk like a Poisson-disk pattern; each set takes every fourth point, so it covers the whole
+// disk and no two sets share a point.
+GLINT_FN vec2 reconstructionOffset(uint set, uint k, float angle) {
+    uint i = k * kReconstructionSets + set;
+    float total = float(kReconstructionSets * kSamplesPerSet);
+    float radius = sqrt((float(i) + 0.5f) / total);
+    float theta = float(i) * 2.39996323f + angle;
+    return radius * vec2(cos(theta), sin(theta));
+}
+
+GLINT_SHADING_END
+
+#endif

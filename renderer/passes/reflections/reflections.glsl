@@ -1,0 +1,34 @@
+// What the reflection stages share on the GPU: the sampling sequence, the escaped-ray marker,
+// positions from depth.
+#ifndef GLINT_PASSES_REFLECTIONS_GLSL
+#define GLINT_PASSES_REFLECTIONS_GLSL
+
+#include "pipeline/frame_bindings.glsl"
+#include "shading/sampling.glsl"
+
+// Hit distance recorded for a ray that left the scene (its direction is what matters).
+const float kEscapedDistance = 1.0e4;
+
+const uint kReflectionStream = 0x1b873593u;
+const uint kHitShadingStream = 0xcc9e2d51u;
+const uint kResolveStream = 0x85ebca6bu;
+
+// Point `n` of the Halton sequence (bases 2, 3, 5), shifted per pixel (Cranley-Patterson) so
+// that neighbours draw decorrelated points of one low-discrepancy sequence.
+vec3 reflectionSample(uint pixelIndex, uint n, uint seed) {
+    Rng rng = makeRng(pixelIndex, 0u, seed ^ kReflectionStream);
+    uint index = n + 1u;
+    float x = cranleyPatterson(halton(0u, index), nextFloat(rng));
+    float y = cranleyPatterson(halton(1u, index), nextFloat(rng));
+    float z = cranleyPatterson(halton(2u, index), nextFloat(rng));
+    return vec3(x, y, z);
+}
+
+// The surface point under `pixel` at view depth `depth` (the G-buffer's .w), this frame's camera.
+vec3 positionAtDepth(ivec2 pixel, float depth) {
+    vec3 direction = cameraRayDirection(frame.camera, pixelNdc(pixel));
+    return vec3(frame.camera.position) +
+           direction * (depth / dot(direction, vec3(frame.camera.forward)));
+}
+
+#endif

@@ -1,0 +1,56 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Bilateral cleanup and composite. Only where the reflections' smoothed relative variance is
+// above the threshold, a bilateral blur (Gaussian in distance, stopped at normal and depth
+// edges) whose radius grows with the deviation, up to the maximum; elsewhere the value passes
+// through. The result is added to the frame's colour and kept as the reflection component.
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "pipeline/frame_bindings.glsl"
+#include "shading/color.glsl"
+
+layout(binding = GLINT_PASS_BINDING + 0, rgba32f) uniform readonly image2D accumulated;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D variance;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform image2D hdrColor;
+layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform writeonly image2D result;
+
+layout(push_constant) uniform Parameters {
+    float maxRadius; // pixels; 0: no cleanup
+    float threshold; // relative variance above which the blur runs
+} parameters;
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (outsideFrame(pixel))
+        return;
+    vec3 value = imageLoad(accumulated, pixel).rgb;
+    vec4 surface = imageLoad(normalDepth, pixel);
+    float relativeVariance = imageLoad(variance, pixel).x;
+    if (surface.w > 0.0 && parameters.maxRadius > 0.0 && relativeVariance > parameters.threshold) {
+        float radius = min(parameters.maxRadius, parameters.maxRadius * sqrt(relativeVariance));
+        int reach = int(ceil(radius));
+        int step = max(1, reach / 2); // at most 5 x 5 taps
+        vec3 sum = vec3(0.0);
+        float weightSum = 0.0;
+        for (int dy = -reach; dy <= reach; dy += step)
+            for (int dx = -reach; dx <= reach; dx += step) {
+                ivec2 tap = clamp(pixel + ivec2(dx, dy), ivec2(0), frameSize() - 1);
+                vec4 other = imageLoad(normalDepth, tap);
+                if (other.w <= 0.0)
+                    continue;
+                float spatial = exp(-float(dx * dx + dy * dy) / (2.0 * radius * radius));
+                float normal = pow(max(dot(surface.xyz, other.xyz), 0.0), 32.0);
+                float depth = exp(-abs(other.w - surface.w) / (0.02 * surface.w));
+                float w = spatial * normal * depth;
+                sum += w * imageLoad(accumulated, tap).rgb;
+                weightSum += w;
+            }
+        if (weightSum > 0.0)
+            value = sum / weightSum;
+    }
+    vec4 colour = imageLoad(hdrColor, pixel);
+    imageStore(hdrColor, pixel, vec4(colour.rgb + value, colour.a));
+    imageStore(result, pixel, vec4(value, 1.0));
+}

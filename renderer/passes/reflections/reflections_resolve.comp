@@ -1,0 +1,167 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Spatial reconstruction at full resolution (after Stachowiak 2015): each pixel reuses the
+// half-resolution hits of its sample set within a disk, each weighted by this pixel's specular
+// BRDF towards that hit divided by the pdf the hit was drawn with, as a ratio estimator (Heitz et
+// al. 2018): (sum L w / sum w) times the pixel's specular albedo, estimated from samples of its
+// own lobe. The disk follows the lobe's footprint; hits from another surface (depth) are left
+// out. Where no neighbour weighs in (a mirror), the quad's own hit is taken; where there is no
+// usable hit at all, the environment in the mirror direction fills the gap. Then the sun through
+// the specular lobe (sunSpecularLighting) times the sun's shadow visibility. Output: reconstructed
+// (reflected radiance, relative variance of the hits' luminance), hitDistance (.x: weighted mean,
+// for parallax reprojection).
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "passes/gbuffer/gbuffer.glsl"
+#include "passes/reflections/reconstruction_pattern.glsl"
+#include "passes/reflections/reflections.glsl"
+#include "shading/hybrid_lighting.glsl"
+
+layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D rawColor;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D rawRay;
+// Optional: white 1x1 images when the shadows or AO pass is off (read clamped).
+layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform readonly image2D shadows;
+layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform readonly image2D occlusion;
+layout(binding = GLINT_PASS_BINDING + 6, rgba32f) uniform writeonly image2D reconstructed;
+layout(binding = GLINT_PASS_BINDING + 7, rgba32f) uniform writeonly image2D hitDistance;
+layout(binding = GLINT_PASS_BINDING + 8, r32f) uniform readonly image2D blueNoise;
+
+layout(push_constant) uniform Parameters {
+    vec4 disk;    // x: radius in pixels
+    uvec4 counts; // x: samples (0: only the hit of the pixel's own quad), y: albedo samples,
+                  // z: ray stride (2: half resolution), w: gap fill on
+} parameters;
+
+// The quad's blue-noise value, moved along the golden ratio each frame so the four classes
+// rotate through time as well.
+float quadNoise(ivec2 quad, uint frameIndex) {
+    float noise = imageLoad(blueNoise, quad % imageSize(blueNoise)).x;
+    return fract(noise + 0.61803398875 * float(frameIndex));
+}
+
+// One hit's contribution to `pixel`'s estimate: false when it cannot be used.
+bool gatherHit(ivec2 tap, Surface s, vec3 woLocal, float depth, out vec3 radiance, out float weight,
+               out float distance) {
+    vec4 ray = imageLoad(rawRay, tap);
+    vec4 colour = imageLoad(rawColor, tap);
+    radiance = colour.rgb;
+    weight = 0.0;
+    distance = length(ray.xyz);
+    if (ray.w <= 0.0 || abs(colour.w - depth) > 0.05 * depth)
+        return false;
+    vec3 direction = ray.xyz / distance;
+    if (distance < kEscapedDistance * 0.5) {
+        // Seen from this pixel's point: the direction to the same hit.
+        vec3 origin =
+            positionAtDepth(tracedPixel(tap, frame.frame.x, int(parameters.counts.z)), colour.w);
+        vec3 toHit = origin + ray.xyz - s.position;
+        distance = length(toHit);
+        direction = toHit / max(distance, 1e-6);
+    }
+    vec3 wiLocal = surfaceToLocal(s, direction);
+    weight = luminance(evaluateBsdfLobes(s.material, woLocal, wiLocal).specular) * abs(wiLocal.z) *
+             ray.w;
+    return weight > 0.0;
+}
+
+// The specular lobe's directional albedo from `count` samples of it (no rays).
+vec3 specularAlbedo(Surface s, vec3 woLocal, uint pixelIndex, uint count) {
+    vec3 sum = vec3(0.0);
+    for (uint i = 0u; i < count; ++i) {
+        vec3 u =
+            reflectionSample(pixelIndex, frame.frame.x * count + i, frame.frame.y ^ kResolveStream);
+        BsdfSample b = sampleSpecularReflection(s.material, woLocal, u);
+        if (b.valid)
+            sum += b.weight;
+    }
+    return sum / float(count);
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (outsideFrame(pixel))
+        return;
+    uvec4 visibility = imageLoad(visibilityTarget, pixel);
+    imageStore(hitDistance, pixel, vec4(0.0));
+    if (gbufferIsSky(visibility)) {
+        imageStore(reconstructed, pixel, vec4(0.0));
+        return;
+    }
+    Surface s = gbufferSurface(visibility, pixel);
+    vec3 wo = -gbufferViewDirection(pixel);
+    vec3 woLocal = surfaceToLocal(s, wo);
+    float depth = imageLoad(normalDepth, pixel).w;
+    uint pixelIndex = uint(pixel.y * frameSize().x + pixel.x);
+    vec3 albedo = specularAlbedo(s, woLocal, pixelIndex, parameters.counts.y);
+    if (albedo == vec3(0.0)) {
+        imageStore(reconstructed, pixel, vec4(0.0));
+        return;
+    }
+    int stride = int(parameters.counts.z);
+    ivec2 raySize = (frameSize() + stride - 1) / stride;
+    // Per quad and frame: which sample sets its pixels take and how the disk is turned.
+    ivec2 quad = pixel >> 1;
+    Rng quadRng =
+        makeRng(uint(quad.y * raySize.x + quad.x), frame.frame.x, frame.frame.y ^ kResolveStream);
+    uint set = reconstructionSet(pixel, quadNoise(quad, frame.frame.x));
+    float angle = 2.0 * kPi * nextFloat(quadRng);
+
+    // The disk shrinks to the lobe's footprint: the spread of the pixel's own quad's ray (its
+    // lobe's solid angle is about 1 / pdf) over the hit distance, in pixels at this depth. A
+    // sharp reflection reuses only hits next to it, a rough one the whole disk.
+    ivec2 own = clamp(pixel / stride, ivec2(0), raySize - 1);
+    vec4 ownRay = imageLoad(rawRay, own);
+    float pixelWorld = 2.0 * depth * length(vec3(frame.camera.up)) / float(frameSize().y);
+    float spread = length(ownRay.xyz) * sqrt(ownRay.w / kPi);
+    float radius =
+        ownRay.w > 0.0 ? clamp(spread / pixelWorld, 1.0, parameters.disk.x) : parameters.disk.x;
+
+    vec3 sum = vec3(0.0);
+    float weightSum = 0.0;
+    float luminanceSquares = 0.0;
+    float distanceSum = 0.0;
+    uint samples = max(parameters.counts.x, 1u);
+    for (uint k = 0u; k < samples; ++k) {
+        vec2 offset =
+            parameters.counts.x == 0u ? vec2(0.0) : reconstructionOffset(set, k, angle) * radius;
+        ivec2 tap = clamp(ivec2(floor((vec2(pixel) + 0.5 + offset) / float(stride))), ivec2(0),
+                          raySize - 1);
+        vec3 radiance;
+        float weight;
+        float distance;
+        if (!gatherHit(tap, s, woLocal, depth, radiance, weight, distance))
+            continue;
+        sum += radiance * weight;
+        weightSum += weight;
+        luminanceSquares += weight * luminance(radiance) * luminance(radiance);
+        distanceSum += weight * min(distance, kEscapedDistance);
+    }
+    vec3 reflected;
+    float variance = 0.0;
+    if (weightSum > 0.0) {
+        reflected = sum / weightSum;
+        // Relative to the mean's square: the cleanup's threshold holds for bright and dark alike.
+        float meanLuminance = luminance(reflected);
+        variance = max(luminanceSquares / weightSum - meanLuminance * meanLuminance, 0.0) /
+                   (meanLuminance * meanLuminance + 1e-4);
+        imageStore(hitDistance, pixel, vec4(distanceSum / weightSum, 0.0, 0.0, 0.0));
+    } else if (ownRay.w > 0.0 && abs(imageLoad(rawColor, own).w - depth) <= 0.05 * depth) {
+        // A lobe too narrow to weigh neighbours' directions by (a mirror): the quad's own hit.
+        reflected = imageLoad(rawColor, own).rgb;
+    } else if (parameters.counts.w != 0u) {
+        // Gap fill: nothing usable nearby.
+        reflected = environmentRadiance(sceneLights, reflect(-wo, s.normal));
+    } else {
+        reflected = vec3(0.0);
+    }
+    vec3 result = reflected * albedo;
+    Rng rng = makeRng(pixelIndex, frame.frame.x, frame.frame.y ^ kResolveStream);
+    vec3 u = vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng));
+    vec3 lightVisibility =
+        vec3(GLINT_LOAD_CLAMPED(shadows, pixel).xy, GLINT_LOAD_CLAMPED(occlusion, pixel).x);
+    result += specularLightSample(sceneLights, s, wo, u, lightVisibility);
+    imageStore(reconstructed, pixel, vec4(result, variance));
+}

@@ -1,0 +1,128 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Temporal accumulation of the reconstructed reflections. Two reprojections of last frame's
+// result: by the surface (its motion vector; depth and normal must match) and by the reflected
+// hit (the point seen in the reflection lies `hit distance` beyond the surface along the view
+// ray, and moves with parallax of its own: on a mirror the surface's motion vector smears the
+// reflection). The one closer to this frame's 3x3 neighbourhood is taken, clipped to that
+// neighbourhood's box (mean +- gamma deviations) against stale colour, and blended in with
+// weight max(alpha, 1 / frames accumulated). The reconstruction's variance is smoothed with
+// hysteresis 0.5 along the same reprojection.
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "passes/reflections/reflections.glsl"
+#include "pipeline/frame_bindings.glsl"
+
+layout(binding = GLINT_PASS_BINDING + 0, rgba32f) uniform readonly image2D reconstructed;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D hitDistance;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D previousNormalDepth;
+layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform readonly image2D motion;
+layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform readonly image2D history;
+layout(binding = GLINT_PASS_BINDING + 6, rgba32f) uniform writeonly image2D accumulated;
+layout(binding = GLINT_PASS_BINDING + 7, rgba32f) uniform readonly image2D previousVariance;
+layout(binding = GLINT_PASS_BINDING + 8, rgba32f) uniform writeonly image2D variance;
+
+layout(push_constant) uniform Parameters {
+    float alpha;
+    float gamma;
+    uint historyValid;
+} parameters;
+
+#include "passes/common/reprojection.glsl"
+
+// History at `position` from the bilinear taps whose surface faces like this one: the parallax
+// tap lands where the reflected point was seen, on the same reflector but at another depth.
+bool reprojectAlongReflector(vec2 position, vec3 normal, out vec4 value) {
+    vec2 base = floor(position - 0.5);
+    vec2 f = position - 0.5 - base;
+    value = vec4(0.0);
+    float weightSum = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        ivec2 offset = ivec2(i & 1, i >> 1);
+        ivec2 tap = ivec2(base) + offset;
+        if (any(lessThan(tap, ivec2(0))) || any(greaterThanEqual(tap, frameSize())))
+            continue;
+        vec4 previous = imageLoad(previousNormalDepth, tap);
+        vec4 h = imageLoad(history, tap);
+        if (previous.w <= 0.0 || dot(previous.xyz, normal) < 0.95 || h.w <= 0.0)
+            continue;
+        float w = (offset.x == 1 ? f.x : 1.0 - f.x) * (offset.y == 1 ? f.y : 1.0 - f.y);
+        value += w * h;
+        weightSum += w;
+    }
+    if (weightSum < 1e-3)
+        return false;
+    value /= weightSum;
+    return true;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (outsideFrame(pixel))
+        return;
+    vec4 current = imageLoad(reconstructed, pixel);
+    vec4 surface = imageLoad(normalDepth, pixel);
+    if (surface.w <= 0.0) {
+        imageStore(accumulated, pixel, vec4(0.0));
+        imageStore(variance, pixel, vec4(0.0));
+        return;
+    }
+    vec3 m1 = vec3(0.0);
+    vec3 m2 = vec3(0.0);
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            vec3 c =
+                imageLoad(reconstructed, clamp(pixel + ivec2(dx, dy), ivec2(0), frameSize() - 1))
+                    .rgb;
+            m1 += c;
+            m2 += c * c;
+        }
+    vec3 mean = m1 / 9.0;
+    vec3 deviation = sqrt(max(m2 / 9.0 - mean * mean, vec3(0.0)));
+
+    vec4 m = imageLoad(motion, pixel);
+    vec2 surfacePosition = vec2(pixel) + vec2(0.5) + m.xy;
+    vec4 bySurface;
+    vec4 byHit;
+    bool surfaceFound = parameters.historyValid != 0u &&
+                        reprojectHistory(surfacePosition, surface.xyz, m.z, bySurface);
+    bool hitFound = false;
+    vec2 hitPosition = surfacePosition;
+    float distance = imageLoad(hitDistance, pixel).x;
+    if (parameters.historyValid != 0u && distance > 0.0) {
+        vec3 position = positionAtDepth(pixel, surface.w);
+        vec3 view = normalize(position - vec3(frame.camera.position));
+        vec3 reflected = position + view * distance;
+        // The reflected point's motion relative to the surface's, in last frame's image.
+        vec2 size = vec2(frameSize());
+        vec2 shift = ndcToPixel(projectToNdc(frame.previousCamera, reflected).xy, size) -
+                     ndcToPixel(projectToNdc(frame.previousCamera, position).xy, size);
+        hitPosition = surfacePosition + shift;
+        hitFound = reprojectAlongReflector(hitPosition, surface.xyz, byHit);
+    }
+    vec4 previous = vec4(0.0);
+    vec2 previousPosition = surfacePosition;
+    bool found = surfaceFound || hitFound;
+    if (surfaceFound && hitFound) {
+        bool hitCloser = length((byHit.rgb - mean) / (deviation + 1e-4)) <
+                         length((bySurface.rgb - mean) / (deviation + 1e-4));
+        previous = hitCloser ? byHit : bySurface;
+        previousPosition = hitCloser ? hitPosition : surfacePosition;
+    } else if (found) {
+        previous = surfaceFound ? bySurface : byHit;
+        previousPosition = surfaceFound ? surfacePosition : hitPosition;
+    }
+    vec4 result = vec4(current.rgb, 1.0);
+    float smoothedVariance = current.w;
+    if (found) {
+        vec3 clipped = clipToBox(previous.rgb, mean, parameters.gamma * deviation);
+        float frames = min(previous.w + 1.0, 1.0 / parameters.alpha);
+        result = vec4(mix(clipped, current.rgb, max(parameters.alpha, 1.0 / frames)), frames);
+        ivec2 tap = clamp(ivec2(previousPosition), ivec2(0), frameSize() - 1);
+        smoothedVariance = mix(imageLoad(previousVariance, tap).x, current.w, 0.5);
+    }
+    imageStore(accumulated, pixel, result);
+    imageStore(variance, pixel, vec4(smoothedVariance, 0.0, 0.0, 0.0));
+}

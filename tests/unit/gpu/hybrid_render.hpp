@@ -1,0 +1,20 @@
+#pragma once
+// Renders a scene with the hybrid frame for a GPU test: the final HDR image (R, G, B and any
+// component channels the passes add) and, by name, any targets asked for.
+
+#include "gpu/context.hpp"
+#include "image/image.hpp"
+#include "scene/scene.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+struct HybridRender {
+    glint::image::Image hdr;
+    std::map<std::string, glint::image::Image> targets;
+};
+
+HybridRender renderHybrid(glint::gpu::Context& gpu, const glint::scene::Scene& scene,
+                          vk::Extent2D extent, const std::vector<std::string>& assignments,
+                          std::uint32_t frames, const std::vector<std::string>& targets = {});

@@ -1,0 +1,161 @@
+// The reflection pass: its reconstruction pattern, a closed form, every switch, determinism.
+#include "../accel/test_geometry.hpp"
+#include "gpu_test_fixture.hpp"
+#include "hybrid_render.hpp"
+#include "image/components.hpp"
+#include "passes/reflections/reconstruction_pattern.glsl"
+#include "scene/loader.hpp"
+#include "shading/material.glsl"
+#include "shading/material_from_scene.hpp"
+#include "shading/sampling.glsl"
+
+#include <cstdio>
+#include <set>
+
+using namespace glint;
+
+namespace {
+
+// The reflection component of a render (the reflections.R/G/B channels of its final image).
+image::Image reflectionsOf(const HybridRender& render) {
+    return image::componentImage(render.hdr, "reflections", "hybrid render");
+}
+
+double meanOf(const image::Image& rgb, int channel) {
+    double sum = 0.0;
+    for (std::size_t p = 0; p < rgb.pixelCount(); ++p)
+        sum += rgb.pixels[p * 3 + channel];
+    return sum / double(rgb.pixelCount());
+}
+
+} // namespace
+
+TEST(ReflectionPattern, TheFourPixelsOfAQuadTakeDisjointSampleSets) {
+    using namespace shading;
+    for (float noise = 0.0f; noise < 1.0f; noise += 1.0f / 64.0f)
+        for (const glm::ivec2 quad : {glm::ivec2(0, 0), glm::ivec2(7, 3)}) {
+            std::set<uint> sets;
+            for (int i = 0; i < 4; ++i)
+                sets.insert(reconstructionSet(quad * 2 + glm::ivec2(i & 1, i >> 1), noise));
+            EXPECT_EQ(sets.size(), 4u) << "noise " << noise;
+        }
+    // The sets' offsets: 64 distinct points of the unit disk, 16 per set, none shared.
+    std::set<std::pair<float, float>> points;
+    for (uint set = 0; set < kReconstructionSets; ++set)
+        for (uint k = 0; k < kSamplesPerSet; ++k) {
+            const glm::vec2 offset = reconstructionOffset(set, k, 0.3f);
+            EXPECT_LE(glm::length(offset), 1.0f);
+            points.insert({offset.x, offset.y});
+        }
+    EXPECT_EQ(points.size(), std::size_t(kReconstructionSets * kSamplesPerSet));
+    // Every set reaches across the disk, not one ring of it: its first point is one of the
+    // spiral's innermost four (radius at most sqrt(3.5 / 64) = 0.234), its last of the outermost.
+    for (uint set = 0; set < kReconstructionSets; ++set) {
+        float nearest = 1.0f, farthest = 0.0f;
+        for (uint k = 0; k < kSamplesPerSet; ++k) {
+            const float r = glm::length(reconstructionOffset(set, k, 0.0f));
+            nearest = std::min(nearest, r);
+            farthest = std::max(farthest, r);
+        }
+        EXPECT_LT(nearest, 0.25f);
+        EXPECT_GT(farthest, 0.9f);
+    }
+}
+
+TEST(ReflectionPattern, EachPixelOfAQuadIsTracedOnceEveryFourFrames) {
+    std::set<std::pair<int, int>> traced;
+    for (unsigned frame = 0; frame < 4; ++frame) {
+        const glm::ivec2 pixel = shading::tracedPixel(glm::ivec2(5, 9), frame, 2);
+        EXPECT_EQ(pixel / 2, glm::ivec2(5, 9));
+        traced.insert({pixel.x, pixel.y});
+    }
+    EXPECT_EQ(traced.size(), 4u);
+    EXPECT_EQ(shading::tracedPixel(glm::ivec2(5, 9), 3, 1), glm::ivec2(5, 9));
+}
+
+// A glossy plane of uniform roughness under a uniform sky reflects the sky in every direction
+// of its lobe: the reflection is the sky's radiance times the lobe's directional albedo,
+// integrated here on the CPU from the same material code with many samples.
+TEST_F(GpuTest, AGlossyPlaneUnderAUniformSkyReflectsItsAlbedoTimesTheSky) {
+    const glm::vec3 sky(1.0f, 0.8f, 0.6f);
+    scene::Scene s;
+    s.environment.kind = scene::EnvironmentKind::Constant;
+    s.environment.constant = sky;
+    s.meshes = {groundGrid(2, 1000.0f)};
+    scene::Material metal;
+    metal.layers = {scene::MaterialLayer{}};
+    metal.layers[0].kind = scene::LayerKind::Conductor;
+    metal.layers[0].roughness = 0.4f;
+    metal.layers[0].conductorF0 = glm::vec3(0.9f, 0.6f, 0.3f);
+    s.materials = {metal};
+    s.instances = {{0, glm::mat4(1.0f)}};
+    // Straight down at the plane through a narrow view: every pixel sees it head on.
+    s.camera.position = {0.0f, 2.0f, 0.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 10.0f;
+    const image::Image reflected = reflectionsOf(renderHybrid(gpu(), s, {32, 32}, {"taa=0"}, 16));
+
+    const shading::Material material = shading::toShadingMaterial(metal);
+    const glm::vec3 wo(0.0f, 0.0f, 1.0f);
+    glm::dvec3 albedo(0.0);
+    const int samples = 1 << 18;
+    for (int i = 0; i < samples; ++i) {
+        const glm::vec3 u(shading::halton(0, i), shading::halton(1, i), shading::halton(2, i));
+        const shading::BsdfSample b = shading::sampleSpecularReflection(material, wo, u);
+        if (b.valid)
+            albedo += glm::dvec3(b.weight);
+    }
+    albedo /= samples;
+    for (int c = 0; c < 3; ++c) {
+        const double expected = albedo[c] * sky[c];
+        std::printf("[closed form] channel %d: reflection %.5f, albedo x sky %.5f\n", c,
+                    meanOf(reflected, c), expected);
+        // 2%: 16 frames of 4 albedo samples and one light sample per pixel, averaged over 1024
+        // pixels, leave well under 1% noise on this smooth lobe; the field of view's 5 degrees
+        // of slant change the albedo by less than 0.5%.
+        EXPECT_NEAR(meanOf(reflected, c), expected, 0.02 * expected) << "channel " << c;
+    }
+}
+
+class ReflectionSwitches : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+// Each stage's switch and setting changes what the pass adds.
+TEST_P(ReflectionSwitches, ChangeTheReflections) {
+    const scene::Scene scene = scene::loadScene("shiny");
+    const HybridRender base = renderHybrid(gpu(), scene, {64, 36}, {}, 6);
+    const HybridRender changed = renderHybrid(gpu(), scene, {64, 36}, {GetParam()}, 6);
+    EXPECT_NE(reflectionsOf(base).pixels, reflectionsOf(changed).pixels);
+}
+
+INSTANTIATE_TEST_SUITE_P(Stages, ReflectionSwitches,
+                         ::testing::Values("reflections.half_res=0", "reflections.sample_bias=0.5",
+                                           "reflections.depth=1", "reflections.spatial=0",
+                                           "reflections.spatial.radius=2", "reflections.gap_fill=0",
+                      "reflections.temporal=0",
+                                           "reflections.bilateral=0",
+                                           "reflections.bilateral.threshold=0"),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c)))
+                                     c = '_';
+                             return name;
+                         });
+
+TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
+    const scene::Scene scene = scene::loadScene("shiny");
+    const HybridRender on = renderHybrid(gpu(), scene, {64, 36}, {}, 4);
+    const HybridRender off = renderHybrid(gpu(), scene, {64, 36}, {"reflections=0"}, 4);
+    EXPECT_TRUE(on.hdr.findChannel("reflections.R"));
+    EXPECT_FALSE(off.hdr.findChannel("reflections.R"));
+    // Off, the lighting pass still shades the metal spheres: the image is not dark.
+    EXPECT_GT(meanOf(off.hdr.withChannels({"R", "G", "B"}), 1), 0.05);
+}
+
+TEST_F(GpuTest, ReflectionRerenderIsBitIdentical) {
+    const scene::Scene scene = scene::loadScene("shiny");
+    const HybridRender first = renderHybrid(gpu(), scene, {64, 36}, {}, 5);
+    const HybridRender second = renderHybrid(gpu(), scene, {64, 36}, {}, 5);
+    EXPECT_EQ(first.hdr.pixels, second.hdr.pixels);
+}
