@@ -187,21 +187,44 @@ GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
 // reflections): a layer picked by its estimated reflection, then that layer's GGX reflection;
 // the pdf sums every layer's. Glass reflects from either side, opaque stacks from their side.
 
-GLINT_FN float specularReflectionPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
+// The specular reflection lobes of a stack seen from wo, for evaluating their pdf in many
+// directions: wo in the frame where the lobes lie above (+z), each layer's selection
+// probability and alpha.
+struct SpecularLobes {
+    vec3 wo;
+    float frame; // mirrors a direction into that frame (materialSide, then glass's inside)
+    vec4 probabilities;
+    vec4 alphas;
+};
+
+GLINT_FN SpecularLobes specularLobes(IN(Material) m, IN(vec3) woIn) {
+    SpecularLobes lobes;
     float side = materialSide(m, woIn);
     vec3 wo = mirrorZ(woIn, side);
-    vec3 wi = mirrorZ(wiIn, side);
     // Inside glass the reflection lobe lies below; mirror once more so it is above.
     float inside = wo.z < 0.0f ? -1.0f : 1.0f;
-    wo = mirrorZ(wo, inside);
-    wi = mirrorZ(wi, inside);
-    if (wo.z <= 0.0f || wi.z <= 0.0f)
-        return 0.0f;
-    vec4 probabilities = layerSelectionProbabilities(m, mirrorZ(wo, inside), true);
-    float pdf = 0.0f;
+    lobes.wo = mirrorZ(wo, inside);
+    lobes.frame = side * inside;
+    lobes.probabilities = layerSelectionProbabilities(m, wo, true);
+    lobes.alphas = vec4(0.0f);
     for (uint i = 0u; i < layerCount(m); ++i)
-        pdf += probabilities[i] * ggxReflectionPdf(wo, wi, layerAlpha(m.layers[i]));
+        lobes.alphas[i] = layerAlpha(m.layers[i]);
+    return lobes;
+}
+
+GLINT_FN float specularLobesPdf(IN(SpecularLobes) lobes, IN(vec3) wiIn) {
+    vec3 wi = mirrorZ(wiIn, lobes.frame);
+    if (lobes.wo.z <= 0.0f || wi.z <= 0.0f)
+        return 0.0f;
+    float pdf = 0.0f;
+    for (uint i = 0u; i < kMaxLayers; ++i)
+        if (lobes.probabilities[i] > 0.0f)
+            pdf += lobes.probabilities[i] * ggxReflectionPdf(lobes.wo, wi, lobes.alphas[i]);
     return pdf;
+}
+
+GLINT_FN float specularReflectionPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
+    return specularLobesPdf(specularLobes(m, woIn), wiIn);
 }
 
 // `weight` is the specular lobe's f |cos| / pdf.

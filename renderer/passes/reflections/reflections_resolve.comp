@@ -1,15 +1,17 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Spatial reconstruction at full resolution (after Stachowiak 2015): each pixel reuses the
-// half-resolution hits of its sample set within a disk, each weighted by this pixel's specular
-// BRDF towards that hit divided by the pdf the hit was drawn with, as a ratio estimator (Heitz et
-// al. 2018): (sum L w / sum w) times the pixel's specular albedo, estimated from samples of its
-// own lobe. The disk follows the lobe's footprint; hits from another surface (depth) are left
-// out. Where no neighbour weighs in (a mirror), the quad's own hit is taken; where there is no
-// usable hit at all, the environment in the mirror direction fills the gap. Then the sun through
-// the specular lobe (sunSpecularLighting) times the sun's shadow visibility. Output: reconstructed
-// (reflected radiance, relative variance of the hits' luminance), hitDistance (.x: weighted mean,
-// for parallax reprojection).
+// half-resolution hits of its sample set within a disk, as a ratio estimator (Heitz et al.
+// 2018): (sum L w / sum w) times the pixel's specular albedo, estimated from samples of its own
+// lobe. A hit's weight w is this pixel's specular sampling density towards it over the density
+// it was drawn with: the sampler follows f cos closely, and its density, unlike the layered
+// BRDF, costs a few GGX terms per hit once the layer probabilities are known. The disk follows
+// the lobe's footprint; hits from another surface (depth) are left out. Where no neighbour
+// weighs in (a mirror), the quad's own hit is taken; where there is no usable hit at all, the
+// environment in the mirror direction fills the gap. Then one light sample through the
+// specular lobe (specularLightSample), its visibility from the shadow and AO signals.
+// Output: reconstructed (reflected radiance, relative variance of the hits' luminance),
+// hitDistance (.x: weighted mean, for parallax reprojection).
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -43,8 +45,8 @@ float quadNoise(ivec2 quad, uint frameIndex) {
 }
 
 // One hit's contribution to `pixel`'s estimate: false when it cannot be used.
-bool gatherHit(ivec2 tap, Surface s, vec3 woLocal, float depth, out vec3 radiance, out float weight,
-               out float distance) {
+bool gatherHit(ivec2 tap, Surface s, SpecularLobes lobes, float depth, out vec3 radiance,
+               out float weight, out float distance) {
     vec4 ray = imageLoad(rawRay, tap);
     vec4 colour = imageLoad(rawColor, tap);
     radiance = colour.rgb;
@@ -61,9 +63,7 @@ bool gatherHit(ivec2 tap, Surface s, vec3 woLocal, float depth, out vec3 radianc
         distance = length(toHit);
         direction = toHit / max(distance, 1e-6);
     }
-    vec3 wiLocal = surfaceToLocal(s, direction);
-    weight = luminance(evaluateBsdfLobes(s.material, woLocal, wiLocal).specular) * abs(wiLocal.z) *
-             ray.w;
+    weight = specularLobesPdf(lobes, surfaceToLocal(s, direction)) * ray.w;
     return weight > 0.0;
 }
 
@@ -119,6 +119,7 @@ void main() {
     float radius =
         ownRay.w > 0.0 ? clamp(spread / pixelWorld, 1.0, parameters.disk.x) : parameters.disk.x;
 
+    SpecularLobes lobes = specularLobes(s.material, woLocal);
     vec3 sum = vec3(0.0);
     float weightSum = 0.0;
     float luminanceSquares = 0.0;
@@ -132,7 +133,7 @@ void main() {
         vec3 radiance;
         float weight;
         float distance;
-        if (!gatherHit(tap, s, woLocal, depth, radiance, weight, distance))
+        if (!gatherHit(tap, s, lobes, depth, radiance, weight, distance))
             continue;
         sum += radiance * weight;
         weightSum += weight;

@@ -131,9 +131,11 @@ TEST_P(ReflectionSwitches, ChangeTheReflections) {
 INSTANTIATE_TEST_SUITE_P(Stages, ReflectionSwitches,
                          ::testing::Values("reflections.half_res=0", "reflections.sample_bias=0.5",
                                            "reflections.depth=1", "reflections.spatial=0",
-                                           "reflections.spatial.radius=2", "reflections.gap_fill=0",
-                      "reflections.temporal=0",
-                                           "reflections.bilateral=0",
+                                           "reflections.spatial.radius=2",
+                                           "reflections.spatial.albedo_samples=1",
+                                           "reflections.gap_fill=0",
+                                           "reflections.temporal.clip_gamma=0.5",
+                                           "reflections.temporal=0", "reflections.bilateral=0",
                                            "reflections.bilateral.threshold=0"),
                          [](const auto& info) {
                              std::string name = info.param;
