@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Progressive GPU path tracer: the shared estimator (shading/path_tracer.glsl) over the compute
 // BVH traversal. Each invocation adds `samples.y` samples to its pixel's running mean and M2
-// (Welford), so the output carries mean, sample variance and sample count like the reference.
+// (Welford), so the output carries mean, sample variance, sample count and the path components
+// like the reference.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -10,8 +11,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "pipeline/gpu_scene_bindings.glsl"
 #include "shading/path_tracer.glsl"
 
-layout(binding = 12, std430) buffer Accumulation { vec4 accumulation[]; }; // per pixel: mean
-                                                                          // (w: n), M2
+// Per pixel, kStride vec4: mean (w: n), M2, then the running mean of each path component
+// (direct, reflections, gi, transmission).
+layout(binding = 12, std430) buffer Accumulation { vec4 accumulation[]; };
+const uint kStride = 6u;
 layout(binding = 13, rgba32f) uniform writeonly image2D hdrColor;
 
 layout(push_constant) uniform Parameters {
@@ -31,8 +34,13 @@ void main() {
     if (pixel.x >= size.x || pixel.y >= size.y)
         return;
     uint index = uint(pixel.y * size.x + pixel.x);
-    vec4 mean = accumulation[2u * index];
-    vec3 m2 = accumulation[2u * index + 1u].xyz;
+    uint base = kStride * index;
+    vec4 mean = accumulation[base];
+    vec3 m2 = accumulation[base + 1u].xyz;
+    vec3 direct = accumulation[base + 2u].xyz;
+    vec3 reflections = accumulation[base + 3u].xyz;
+    vec3 gi = accumulation[base + 4u].xyz;
+    vec3 transmission = accumulation[base + 5u].xyz;
     for (uint s = 0u; s < parameters.samples.y; ++s) {
         Rng rng = makeRng(index, parameters.samples.x + s, parameters.samples.z ^ kGpuStream);
         float x = (float(pixel.x) + nextFloat(rng)) / float(size.x) * 2.0 - 1.0;
@@ -44,13 +52,22 @@ void main() {
                                   y * parameters.up.xyz);
         ray.tMax = kDistantLight;
         uint rays = 0u;
-        vec3 value = pathTotal(traceRadiance(ray, rng, parameters.samples.w, rays, 0.0));
+        PathRadiance path = traceRadiance(ray, rng, parameters.samples.w, rays, 0.0);
+        vec3 value = pathTotal(path);
         mean.w += 1.0;
         vec3 delta = value - mean.xyz;
         mean.xyz += delta / mean.w;
         m2 += delta * (value - mean.xyz);
+        direct += (path.direct - direct) / mean.w;
+        reflections += (path.reflections - reflections) / mean.w;
+        gi += (path.gi - gi) / mean.w;
+        transmission += (path.transmission - transmission) / mean.w;
     }
-    accumulation[2u * index] = mean;
-    accumulation[2u * index + 1u] = vec4(m2, 0.0);
+    accumulation[base] = mean;
+    accumulation[base + 1u] = vec4(m2, 0.0);
+    accumulation[base + 2u] = vec4(direct, 0.0);
+    accumulation[base + 3u] = vec4(reflections, 0.0);
+    accumulation[base + 4u] = vec4(gi, 0.0);
+    accumulation[base + 5u] = vec4(transmission, 0.0);
     imageStore(hdrColor, pixel, vec4(mean.xyz, 1.0));
 }

@@ -1,5 +1,6 @@
 #include "passes/pathtrace/pathtrace_pass.hpp"
 
+#include "image/components.hpp"
 #include "passes/pathtrace/pathtrace.comp.h"
 #include "pipeline/gpu_scene.hpp"
 
@@ -8,6 +9,10 @@
 namespace glint::pathtrace {
 
 namespace {
+
+// vec4s per pixel in the accumulation buffer (pathtrace.comp's kStride): mean, M2, and one per
+// path component.
+constexpr std::size_t kStride = 2 + image::kPathComponents.size();
 
 struct Parameters {
     glm::vec4 position, forward, right, up;
@@ -26,7 +31,9 @@ class PathTracePass : public Pass {
 public:
     PathTracePass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : pipeline_(gpu, passes_pathtrace_pathtrace_comp, pathTraceInterface())
-        , accumulation_(gpu, vk::DeviceSize(resources.extent.width) * resources.extent.height * 32,
+        , accumulation_(gpu,
+                        vk::DeviceSize(resources.extent.width) * resources.extent.height * kStride *
+                            sizeof(glm::vec4),
                         vk::BufferUsageFlagBits::eStorageBuffer |
                             vk::BufferUsageFlagBits::eTransferDst |
                             vk::BufferUsageFlagBits::eTransferSrc,
@@ -71,16 +78,24 @@ public:
         const std::vector<std::byte> bytes = gpu::readBuffer(gpu, accumulation_);
         std::vector<glm::vec4> accumulated(bytes.size() / sizeof(glm::vec4));
         std::memcpy(accumulated.data(), bytes.data(), bytes.size());
-        image::Image out(image.width, image.height,
-                         {"R", "G", "B", "var.R", "var.G", "var.B", "spp"});
+        std::vector<std::string> channels = {"R", "G", "B", "var.R", "var.G", "var.B", "spp"};
+        for (std::string_view component : image::kPathComponents)
+            for (const std::string& channel : image::componentChannels(component))
+                channels.push_back(channel);
+        const std::size_t stride = channels.size();
+        image::Image out(image.width, image.height, channels);
         for (std::size_t p = 0; p < image.pixelCount(); ++p) {
-            const glm::vec4 mean = accumulated[2 * p], m2 = accumulated[2 * p + 1];
-            const float n = mean.w;
+            const glm::vec4* pixel = &accumulated[kStride * p];
+            const float n = pixel[0].w;
+            float* row = &out.pixels[p * stride];
             for (int c = 0; c < 3; ++c) {
-                out.pixels[p * 7 + c] = image.pixels[p * 3 + c];
-                out.pixels[p * 7 + 3 + c] = n > 1.0f ? m2[c] / (n - 1.0f) : 0.0f;
+                row[c] = image.pixels[p * 3 + c];
+                row[3 + c] = n > 1.0f ? pixel[1][c] / (n - 1.0f) : 0.0f;
             }
-            out.pixels[p * 7 + 6] = n;
+            row[6] = n;
+            for (std::size_t k = 0; k < image::kPathComponents.size(); ++k)
+                for (int c = 0; c < 3; ++c)
+                    row[7 + 3 * k + c] = pixel[2 + k][c];
         }
         out.attributes = image.attributes;
         image = std::move(out);

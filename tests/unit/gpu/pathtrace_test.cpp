@@ -2,10 +2,13 @@
 // scene their images must agree within their own noise (Welch test, Benjamini-Hochberg), and a
 // biased image must be caught by the same test.
 #include "gpu_test_fixture.hpp"
+#include "image/components.hpp"
 #include "image/welch.hpp"
 #include "pipeline/frame_loop.hpp"
 #include "reference/path_tracer.hpp"
 #include "scene/loader.hpp"
+
+#include <cmath>
 
 using namespace glint;
 
@@ -50,10 +53,49 @@ TEST_P(PathTraceAgreement, GpuPathTracerMatchesTheReferenceByTheWelchTest) {
 
     // The same test, on the same images, has the power to see a 10% bias.
     image::Image biased = gpuImage;
+    const std::size_t stride = biased.channels.size();
     for (std::size_t p = 0; p < biased.pixelCount(); ++p)
         for (int c = 0; c < 3; ++c)
-            biased.pixels[p * 7 + c] *= 1.10f;
+            biased.pixels[p * stride + c] *= 1.10f;
     EXPECT_GT(image::welchTest(referenceImage, biased, 8, 0.01).rejectFraction(), 0.5);
+
+    // The GPU path tracer splits its estimate like the reference: the same components, adding
+    // up to its image, each with the reference's mean (components carrying a tenth of the light
+    // or more). The bound is 4.5 standard errors of the difference of the two images' whole
+    // means (from their sample variances), a component's mean being a part of the same samples.
+    // On shiny that bound is 20% of the image's mean at these sample counts (sun glints on
+    // metal), too loose to mean anything: there only the sum is checked.
+    const auto mean = [](const image::Image& rgb) {
+        double sum = 0.0;
+        for (float v : rgb.pixels)
+            sum += v;
+        return sum / double(rgb.pixels.size());
+    };
+    const auto varianceOfMean = [](const image::Image& image) {
+        const image::Image variance = image.withChannels({"var.R", "var.G", "var.B", "spp"});
+        double sum = 0.0;
+        for (std::size_t p = 0; p < variance.pixelCount(); ++p)
+            for (int c = 0; c < 3; ++c)
+                sum += variance.pixels[p * 4 + c] / variance.pixels[p * 4 + 3];
+        const double values = 3.0 * double(variance.pixelCount());
+        return sum / (values * values);
+    };
+    const double bound = 4.5 * std::sqrt(varianceOfMean(gpuImage) + varianceOfMean(referenceImage));
+    const double total = mean(gpuImage.withChannels({"R", "G", "B"}));
+    double sum = 0.0;
+    for (std::string_view component : image::kPathComponents) {
+        const double gpuMean = mean(image::componentImage(gpuImage, component, "GPU image"));
+        const double referenceMean =
+            mean(image::componentImage(referenceImage, component, "reference"));
+        sum += gpuMean;
+        if (referenceMean > 0.1 * total && std::string_view(GetParam()) != "shiny") {
+            EXPECT_NEAR(gpuMean, referenceMean, bound) << component;
+        }
+    }
+    EXPECT_NEAR(sum, total, 1e-4 * total);
+    if (std::string_view(GetParam()) != "shiny") {
+        EXPECT_LT(bound, 0.05 * total) << "too noisy for the comparison to mean anything";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PathTraceAgreement,
