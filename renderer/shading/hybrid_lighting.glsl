@@ -47,12 +47,11 @@ GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface
 // One BSDF-sampled estimate of the environment's (sky without sun) unshadowed contribution.
 GLINT_FN vec3 skyLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, IN(vec3) u,
                           bool specular) {
-    vec3 woLocal = surfaceToLocal(s, wo);
-    BsdfSample b = sampleBsdf(s.material, woLocal, u);
+    BsdfLobes f;
+    BsdfSample b = sampleBsdfLobes(s.material, surfaceToLocal(s, wo), u, f);
     if (!b.valid)
         return vec3(0.0f);
-    vec3 weight = specular ? b.weight
-                           : lightingBsdf(s.material, woLocal, b.wi, false) * (abs(b.wi.z) / b.pdf);
+    vec3 weight = specular ? b.weight : (f.diffuse + f.transmission) * (abs(b.wi.z) / b.pdf);
     return weight * environmentRadiance(lights, normalize(surfaceToWorld(s, b.wi)));
 }
 

@@ -160,8 +160,11 @@ GLINT_FN uint pickLayer(IN(vec4) probabilities, uint count, float u, OUT(float) 
     return chosen;
 }
 
-GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
+// sampleBsdf that also reports f in the sampled direction lobe by lobe (zero when invalid).
+GLINT_FN BsdfSample sampleBsdfLobes(IN(Material) m, IN(vec3) woIn, IN(vec3) u,
+                                    OUT(BsdfLobes) lobes) {
     BsdfSample s = invalidBsdfSample();
+    lobes = noLobes();
     float side = materialSide(m, woIn);
     vec3 wo = mirrorZ(woIn, side);
     if (wo.z == 0.0f)
@@ -179,7 +182,15 @@ GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
         return s;
     wi = mirrorZ(wi, side);
     float pdf = bsdfPdf(m, woIn, wi);
-    return pdf > 0.0f ? validBsdfSample(wi, pdf, evaluateBsdf(m, woIn, wi)) : s;
+    if (!(pdf > 0.0f))
+        return s;
+    lobes = evaluateBsdfLobes(m, woIn, wi);
+    return validBsdfSample(wi, pdf, lobeSum(lobes));
+}
+
+GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
+    BsdfLobes lobes;
+    return sampleBsdfLobes(m, woIn, u, lobes);
 }
 
 // ---- The specular lobes alone ----

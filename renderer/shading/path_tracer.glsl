@@ -151,11 +151,12 @@ GLINT_FN PathRadiance traceRadiance(GLINT_SCENE_PARAMS IN(Ray) cameraRay, INOUT(
         }
 
         vec3 woLocal = surfaceToLocal(surface, wo);
-        BsdfSample bsdf = sampleBsdf(surface.material, woLocal, nextFloat3(rng));
+        BsdfLobes f;
+        BsdfSample bsdf = sampleBsdfLobes(surface.material, woLocal, nextFloat3(rng), f);
         if (!bsdf.valid || isBlack(bsdf.weight))
             break;
         if (depth == 0u)
-            shares = lobeShares(evaluateBsdfLobes(surface.material, woLocal, bsdf.wi));
+            shares = lobeShares(f);
         throughput *= bsdf.weight;
         vec3 direction = normalize(surfaceToWorld(surface, bsdf.wi));
         previousBsdfPdf = bsdf.pdf;
