@@ -3,6 +3,7 @@
 #include "core/hash.hpp"
 #include "image/colormap.hpp"
 #include "image/compare.hpp"
+#include "image/components.hpp"
 #include "image/image_io.hpp"
 #include "image/metrics.hpp"
 #include "reference/reference_store.hpp"
@@ -72,6 +73,19 @@ json scoreAgainstReference(const image::Image& test, const image::Image& referen
     metrics["ssim"] = finiteOrNull(hdr.ssim);
     metrics["welch_reject"] = hdr.welch ? json(hdr.welch->rejectFraction()) : json();
     metrics["mean_bias"] = finiteOrNull(meanBias(test, reference));
+    // Each path component the image carries (a path tracer's split, the hybrid frame's effects)
+    // against the reference's own: how close one effect is to its ground truth.
+    for (std::string_view component : image::kPathComponents) {
+        const std::string channel = image::componentChannels(component)[0];
+        if (!test.findChannel(channel) || !reference.findChannel(channel))
+            continue;
+        const image::Comparison c = image::compareImages(
+            image::componentImage(reference, component, "reference"),
+            image::componentImage(test, component, "image"),
+            {.range = image::DynamicRange::Hdr, .referenceName = "reference", .testName = "image"});
+        metrics[std::string(component) + "_flip_hdr"] = finiteOrNull(c.flip.mean);
+        metrics[std::string(component) + "_relmse"] = finiteOrNull(c.relmse);
+    }
 
     image::writePreviewPng(reference, dir / "reference.png");
     const image::Image testLdr = image::readImage(dir / "preview.png");

@@ -189,6 +189,11 @@ TEST(HarnessSweep, MissingReferencesAreRenderedOnceIntoTheCacheAndReused) {
     ASSERT_TRUE(scored["metrics"]["flip"].is_number()) << "scored at a resolution the store lacks";
     EXPECT_GT(scored["metrics"]["noise_floor"]["relmse"].get<double>(), 0.0);
     EXPECT_TRUE(scored["metrics"]["within_noise_floor"].is_array());
+    // The path tracer's components against the reference's: the Cornell box's GI is there, and
+    // it has no specular lobe, so both reflection components are zero and agree exactly.
+    ASSERT_TRUE(scored["metrics"]["gi_relmse"].is_number()) << scored["metrics"].dump();
+    EXPECT_GT(scored["metrics"]["gi_flip_hdr"].get<double>(), 0.0) << "16 spp against 16 spp";
+    EXPECT_EQ(scored["metrics"]["reflections_flip_hdr"].get<double>(), 0.0);
 
     const Result second = sweep(spec(16), "second");
     ASSERT_EQ(second.exitCode, 0) << second.out;
