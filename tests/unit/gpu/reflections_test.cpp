@@ -113,7 +113,9 @@ TEST_F(GpuTest, AGlossyPlaneUnderAUniformSkyReflectsItsAlbedoTimesTheSky) {
                     meanOf(reflected, c), expected);
         // 2%: 16 frames of 4 albedo samples and one light sample per pixel, averaged over 1024
         // pixels, leave well under 1% noise on this smooth lobe; the field of view's 5 degrees
-        // of slant change the albedo by less than 0.5%.
+        // of slant change the albedo by less than 0.5%. The temporal stage's clip box biases
+        // the result low by about 1% (measured: 1.6%, 1.1%, 0.6% at 1, 2, 4 deviations):
+        // clipping the history towards a noisy neighbourhood trims its bright tail.
         EXPECT_NEAR(meanOf(reflected, c), expected, 0.02 * expected) << "channel " << c;
     }
 }
