@@ -130,6 +130,7 @@ void FrameLoop::setScene(const scene::Scene& scene) {
     scene_ = std::make_unique<GpuScene>(gpu_, scene);
     resources_.scene = scene_.get();
     setCamera(scene.camera);
+    createPasses(); // passes size their own images by the scene (the GI pass's probe grid)
 }
 
 void FrameLoop::beginFrame(vk::CommandBuffer cmd, std::uint64_t frame) {

@@ -1,6 +1,8 @@
 #include "pipeline/gpu_scene.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <tuple>
 
 namespace glint {
 
@@ -14,6 +16,25 @@ template <typename T> gpu::Buffer upload(gpu::Context& gpu, const std::vector<T>
     if (!data.empty())
         gpu::uploadToBuffer(gpu, buffer, std::as_bytes(std::span(data)));
     return buffer;
+}
+
+// Per axis, the 1st and 99th percentile of the triangles' centroids.
+std::pair<glm::vec3, glm::vec3> centralRange(const std::vector<shading::TriangleData>& triangles) {
+    if (triangles.empty())
+        return {glm::vec3(0.0f), glm::vec3(0.0f)};
+    std::vector<float> coordinates(triangles.size());
+    glm::vec3 low(0.0f), high(0.0f);
+    const std::size_t last = triangles.size() - 1;
+    for (int axis = 0; axis < 3; ++axis) {
+        for (std::size_t i = 0; i < triangles.size(); ++i) {
+            const shading::TriangleData& t = triangles[i];
+            coordinates[i] = (t.position0[axis] + t.position1[axis] + t.position2[axis]) / 3.0f;
+        }
+        std::sort(coordinates.begin(), coordinates.end());
+        low[axis] = coordinates[last / 100];
+        high[axis] = coordinates[last - last / 100];
+    }
+    return {low, high};
 }
 
 } // namespace
@@ -37,6 +58,10 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
             boundsMin_ = glm::min(boundsMin_, glm::vec3(p));
             boundsMax_ = glm::max(boundsMax_, glm::vec3(p));
         }
+    std::tie(detailMin_, detailMax_) = centralRange(data.triangles);
+    allLambertian_ =
+        std::all_of(data.materials.begin(), data.materials.end(),
+                    [](const shading::Material& m) { return shading::materialIsLambertian(m); });
     // Order = binding order in gpu_scene_bindings.glsl.
     buffers_.push_back(upload(gpu, bvh.nodes));
     buffers_.push_back(upload(gpu, bvh.vertices));

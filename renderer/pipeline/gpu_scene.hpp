@@ -29,6 +29,12 @@ public:
     // World-space bounds of every triangle.
     glm::vec3 boundsMin() const { return boundsMin_; }
     glm::vec3 boundsMax() const { return boundsMax_; }
+    // Where the scene's detail is: on each axis, the range of the central 98% of triangle
+    // centroids, so a ground plane reaching far beyond the objects does not stretch it.
+    // Whether every material is a single Lambertian layer (shading::materialIsLambertian).
+    bool allLambertian() const { return allLambertian_; }
+    glm::vec3 detailMin() const { return detailMin_; }
+    glm::vec3 detailMax() const { return detailMax_; }
 
 private:
     const scene::Scene& scene_;
@@ -36,6 +42,8 @@ private:
     std::uint32_t triangleCount_ = 0;
     shading::SceneLights lights_{};
     glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
+    glm::vec3 detailMin_{0.0f}, detailMax_{0.0f};
+    bool allLambertian_ = true;
     std::vector<gpu::Buffer> buffers_;
     gpu::Buffer rayCounters_;
 };

@@ -1,5 +1,6 @@
 #include "passes/ao/ao_pass.hpp"
 #include "passes/gbuffer/gbuffer_pass.hpp"
+#include "passes/gi/gi_pass.hpp"
 #include "passes/lighting/lighting_pass.hpp"
 #include "passes/pathtrace/pathtrace_pass.hpp"
 #include "passes/reflections/reflections_pass.hpp"
@@ -24,6 +25,7 @@ const std::vector<PassRegistration>& passRegistry() {
         shadows::registration(),       // hybrid: sun and area-light visibility
         ao::registration(),            // hybrid: ambient occlusion
         lighting::registration(),      // hybrid: direct lighting into the colour
+        gi::registration(),            // hybrid: diffuse global illumination added to the colour
         reflections::registration(),   // hybrid: ray-traced reflections added to the colour
         taa::registration(),           // hybrid: temporal anti-aliasing of the colour
         pathtrace::registration(),     // path tracer

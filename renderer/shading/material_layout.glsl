@@ -44,6 +44,13 @@ GLINT_FN bool materialIsTransmissive(IN(Material) m) {
     return layerKind(m.layers[baseLayerIndex(m)]) == kLayerDielectric;
 }
 
+// A single Diffuse layer with no metal and no translucency: f is its albedo / pi, all diffuse.
+GLINT_FN bool materialIsLambertian(IN(Material) m) {
+    MaterialLayer base = m.layers[0];
+    return layerCount(m) == 1u && layerKind(base) == kLayerDiffuse && base.base.x <= 0.0f &&
+           base.base.y <= 0.0f;
+}
+
 // Beer-Lambert transmittance of the glass interior over `distance` metres (the Dielectric base's
 // absorption is a volume effect that the tracer applies between surfaces).
 GLINT_FN vec3 interiorTransmittance(IN(Material) m, float distance) {

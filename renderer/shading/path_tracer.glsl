@@ -26,9 +26,12 @@ GLINT_FN bool isBlack(IN(vec3) c) {
 
 // Light arriving at `surface` towards `wo` by next-event estimation, lobe by lobe; MIS-weighted
 // against BSDF sampling when the caller also follows BSDF samples into lights
-// (`misWeighted`), else the whole estimate.
-GLINT_FN BsdfLobes directLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) surface,
-                               IN(vec3) wo, INOUT(Rng) rng, INOUT(uint) rays, bool misWeighted) {
+// (`misWeighted`), else the whole estimate. `misWeight` is that weight (power heuristic), for
+// callers that follow only some lobes' samples.
+GLINT_FN BsdfLobes directLightSample(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) surface,
+                                     IN(vec3) wo, INOUT(Rng) rng, INOUT(uint) rays,
+                                     bool misWeighted, OUT(float) misWeight) {
+    misWeight = 0.0f;
     LightSample light = sampleLight(GLINT_SCENE_ARGS lights, surface.position, nextFloat3(rng));
     if (!light.valid || isBlack(light.radiance))
         return noLobes();
@@ -45,9 +48,16 @@ GLINT_FN BsdfLobes directLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Sur
     rays++;
     if (GLINT_TRACE_ANY(shadow))
         return noLobes();
-    float weight =
-        misWeighted ? powerHeuristic(light.pdf, bsdfPdf(surface.material, woLocal, wiLocal)) : 1.0f;
+    misWeight = powerHeuristic(light.pdf, bsdfPdf(surface.material, woLocal, wiLocal));
+    float weight = misWeighted ? misWeight : 1.0f;
     return scaledLobes(f, abs(wiLocal.z) * light.radiance * (weight / light.pdf));
+}
+
+GLINT_FN BsdfLobes directLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) surface,
+                               IN(vec3) wo, INOUT(Rng) rng, INOUT(uint) rays, bool misWeighted) {
+    float misWeight;
+    return directLightSample(GLINT_SCENE_ARGS lights, surface, wo, rng, rays, misWeighted,
+                             misWeight);
 }
 
 // One path's estimate split at its first vertex (x1), into components that sum to the whole:

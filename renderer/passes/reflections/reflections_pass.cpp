@@ -1,14 +1,12 @@
 #include "passes/reflections/reflections_pass.hpp"
 
-#include "image/components.hpp"
+#include "passes/common/component_channels.hpp"
 #include "passes/reflections/reflections_composite.comp.h"
 #include "passes/reflections/reflections_resolve.comp.h"
 #include "passes/reflections/reflections_temporal.comp.h"
 #include "passes/reflections/reflections_trace.comp.h"
 #include "pipeline/compute_stage.hpp"
 #include "shading/blue_noise/blue_noise_file.hpp"
-
-#include <cstring>
 
 namespace glint::reflections {
 
@@ -132,22 +130,7 @@ public:
     }
 
     void addOutputChannels(gpu::Context& gpu, image::Image& image) override {
-        const std::vector<std::byte> bytes = gpu::readTexture(gpu, targets_->get(kResult));
-        std::vector<glm::vec4> result(bytes.size() / sizeof(glm::vec4));
-        std::memcpy(result.data(), bytes.data(), bytes.size());
-        std::vector<std::string> channels = image.channels;
-        for (const std::string& channel : image::componentChannels("reflections"))
-            channels.push_back(channel);
-        image::Image out(image.width, image.height, channels);
-        const std::size_t before = image.channels.size(), after = channels.size();
-        for (std::size_t p = 0; p < image.pixelCount(); ++p) {
-            for (std::size_t c = 0; c < before; ++c)
-                out.pixels[p * after + c] = image.pixels[p * before + c];
-            for (int c = 0; c < 3; ++c)
-                out.pixels[p * after + before + c] = result[p][c];
-        }
-        out.attributes = image.attributes;
-        image = std::move(out);
+        appendComponentChannels(gpu, image, targets_->get(kResult), "reflections");
     }
 
 private:

@@ -1,6 +1,7 @@
 #include "hybrid_render.hpp"
 
 #include "pipeline/frame_loop.hpp"
+#include "reference/path_tracer.hpp"
 
 #include <stdexcept>
 
@@ -22,4 +23,21 @@ HybridRender renderHybrid(gpu::Context& gpu, const scene::Scene& scene, vk::Exte
         render.targets.emplace(name, std::move(*image));
     }
     return render;
+}
+
+image::Image referenceRender(const scene::Scene& scene, vk::Extent2D extent, std::uint32_t spp) {
+    const reference::RenderScene prepared(scene);
+    reference::ReferenceOptions options;
+    options.width = static_cast<int>(extent.width);
+    options.height = static_cast<int>(extent.height);
+    options.spp = spp;
+    reference::ReferenceStatistics statistics;
+    return reference::renderReference(prepared, options, statistics);
+}
+
+double channelMean(const image::Image& rgb, int channel) {
+    double sum = 0.0;
+    for (std::size_t p = 0; p < rgb.pixelCount(); ++p)
+        sum += rgb.pixels[p * 3 + channel];
+    return sum / double(rgb.pixelCount());
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Renders a scene with the hybrid frame for a GPU test: the final HDR image (R, G, B and any
-// component channels the passes add) and, by name, any targets asked for.
+// Renders a scene for a GPU test: with the hybrid frame, the final HDR image (R, G, B and any
+// component channels the passes add) and, by name, any targets asked for; with the Embree
+// reference, its image with sample statistics and path components.
 
 #include "gpu/context.hpp"
 #include "image/image.hpp"
@@ -18,3 +19,9 @@ struct HybridRender {
 HybridRender renderHybrid(glint::gpu::Context& gpu, const glint::scene::Scene& scene,
                           vk::Extent2D extent, const std::vector<std::string>& assignments,
                           std::uint32_t frames, const std::vector<std::string>& targets = {});
+
+glint::image::Image referenceRender(const glint::scene::Scene& scene, vk::Extent2D extent,
+                                    std::uint32_t spp);
+
+// The mean of channel `channel` of an R, G, B image.
+double channelMean(const glint::image::Image& rgb, int channel);

@@ -2,10 +2,10 @@
 // scene their images must agree within their own noise (Welch test, Benjamini-Hochberg), and a
 // biased image must be caught by the same test.
 #include "gpu_test_fixture.hpp"
+#include "hybrid_render.hpp"
 #include "image/components.hpp"
 #include "image/welch.hpp"
 #include "pipeline/frame_loop.hpp"
-#include "reference/path_tracer.hpp"
 #include "scene/loader.hpp"
 
 #include <cmath>
@@ -23,16 +23,6 @@ image::Image gpuPathTrace(gpu::Context& gpu, const scene::Scene& scene, vk::Exte
     return loop.readHdrImage();
 }
 
-image::Image cpuReference(const scene::Scene& scene, vk::Extent2D extent, std::uint32_t spp) {
-    const reference::RenderScene prepared(scene);
-    reference::ReferenceOptions options;
-    options.width = static_cast<int>(extent.width);
-    options.height = static_cast<int>(extent.height);
-    options.spp = spp;
-    reference::ReferenceStatistics statistics;
-    return reference::renderReference(prepared, options, statistics);
-}
-
 } // namespace
 
 // Outside the anonymous namespace: the test classes derived from it have external linkage.
@@ -44,7 +34,7 @@ TEST_P(PathTraceAgreement, GpuPathTracerMatchesTheReferenceByTheWelchTest) {
     const image::Image gpuImage = gpuPathTrace(gpu(), scene, extent, 8); // 128 spp
     ASSERT_TRUE(image::hasSampleStatistics(gpuImage));
     EXPECT_EQ(gpuImage.at(0, 0, *gpuImage.findChannel("spp")), 128.0f);
-    const image::Image referenceImage = cpuReference(scene, extent, 512);
+    const image::Image referenceImage = referenceRender(scene, extent, 512);
     // 8x8 blocks of 128 spp pixels: enough samples per block to see a 10% bias on every scene.
     const image::WelchResult same = image::welchTest(referenceImage, gpuImage, 8, 0.01);
     EXPECT_GE(same.testedBlocks, 30);

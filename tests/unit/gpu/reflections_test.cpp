@@ -21,13 +21,6 @@ image::Image reflectionsOf(const HybridRender& render) {
     return image::componentImage(render.hdr, "reflections", "hybrid render");
 }
 
-double meanOf(const image::Image& rgb, int channel) {
-    double sum = 0.0;
-    for (std::size_t p = 0; p < rgb.pixelCount(); ++p)
-        sum += rgb.pixels[p * 3 + channel];
-    return sum / double(rgb.pixelCount());
-}
-
 } // namespace
 
 TEST(ReflectionPattern, TheFourPixelsOfAQuadTakeDisjointSampleSets) {
@@ -110,13 +103,13 @@ TEST_F(GpuTest, AGlossyPlaneUnderAUniformSkyReflectsItsAlbedoTimesTheSky) {
     for (int c = 0; c < 3; ++c) {
         const double expected = albedo[c] * sky[c];
         std::printf("[closed form] channel %d: reflection %.5f, albedo x sky %.5f\n", c,
-                    meanOf(reflected, c), expected);
+                    channelMean(reflected, c), expected);
         // 2%: 16 frames of 4 albedo samples and one light sample per pixel, averaged over 1024
         // pixels, leave well under 1% noise on this smooth lobe; the field of view's 5 degrees
         // of slant change the albedo by less than 0.5%. The temporal stage's clip box biases
         // the result low by about 1% (measured: 1.6%, 1.1%, 0.6% at 1, 2, 4 deviations):
         // clipping the history towards a noisy neighbourhood trims its bright tail.
-        EXPECT_NEAR(meanOf(reflected, c), expected, 0.02 * expected) << "channel " << c;
+        EXPECT_NEAR(channelMean(reflected, c), expected, 0.02 * expected) << "channel " << c;
     }
 }
 
@@ -154,7 +147,7 @@ TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
     EXPECT_TRUE(on.hdr.findChannel("reflections.R"));
     EXPECT_FALSE(off.hdr.findChannel("reflections.R"));
     // Off, the lighting pass still shades the metal spheres: the image is not dark.
-    EXPECT_GT(meanOf(off.hdr.withChannels({"R", "G", "B"}), 1), 0.05);
+    EXPECT_GT(channelMean(off.hdr.withChannels({"R", "G", "B"}), 1), 0.05);
 }
 
 TEST_F(GpuTest, ReflectionRerenderIsBitIdentical) {
