@@ -13,20 +13,32 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D probeRays;
 
+// The probe's rays (direction, clamped distance), loaded once per workgroup: an 8x8 workgroup
+// lies inside one probe's tile (tiles are 16 texels wide).
+const uint kMaxRays = 512u;
+shared vec4 rays[kMaxRays];
+
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
     int size = int(parameters.sizes.y);
-    int probe = (texel.y / size) * int(kAtlasProbesPerRow) + texel.x / size;
-    if (texel.x >= size * int(kAtlasProbesPerRow) || probe >= parameters.counts.w)
+    ivec2 tileOrigin = ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) / size;
+    int probe = tileOrigin.y * int(kAtlasProbesPerRow) + tileOrigin.x;
+    if (probe >= parameters.counts.w)
         return;
+    uint count = min(parameters.sizes.x, kMaxRays);
+    for (uint r = gl_LocalInvocationIndex; r < count; r += 64u) {
+        float d = min(imageLoad(probeRays, ivec2(r, probe)).a, parameters.tuning.z);
+        rays[r] = vec4(cacheRayDirection(r), d);
+    }
+    barrier();
     vec3 direction = octahedralTexelDirection(texel % size, size);
     vec3 sums = vec3(0.0); // weight, weight x distance, weight x distance^2
-    for (uint r = 0u; r < parameters.sizes.x; ++r) {
-        float c = max(0.0, dot(direction, cacheRayDirection(r)));
+    for (uint r = 0u; r < count; ++r) {
+        float c = dot(direction, rays[r].xyz);
         if (c <= 0.0)
             continue;
         float w = pow(c, parameters.tuning.w);
-        float d = min(imageLoad(probeRays, ivec2(r, probe)).a, parameters.tuning.z);
+        float d = rays[r].w;
         sums += w * vec3(1.0, d, d * d);
     }
     bool history = parameters.sizes.z != 0u;

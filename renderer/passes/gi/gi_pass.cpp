@@ -20,8 +20,10 @@ namespace {
 
 constexpr auto kFormat = vk::Format::eR32G32B32A32Sfloat;
 const std::string kResult = "gi.result";
-// Octahedral texels per side of a probe's distance tile.
-constexpr int kDistanceTile = 8;
+// Octahedral texels per side of a probe's distance tile; a multiple of the 8x8 workgroups of
+// gi_distance.comp, which load one probe's rays for a whole workgroup.
+constexpr int kDistanceTile = 16;
+static_assert(kDistanceTile % 8 == 0);
 // Exponent of the cosine that spreads a ray's distance over the tile's texels.
 constexpr float kDistanceSharpness = 50.0f;
 // The visibility keeps distances up to this many cell diagonals.

@@ -180,6 +180,27 @@ TEST_F(GpuTest, GiOnTheCornellBoxMatchesTheReferencesGiComponent) {
     EXPECT_GE(blocks, 10);
 }
 
+TEST_F(GpuTest, GiDoesNotLeakIntoASealedRoomBesideASunlitYard) {
+    // Walls 5 cm thick, probes 1.65 m apart: probes outside see the sunlit yard, and only their
+    // visibility keeps that light out of the room. The reference's interior is black.
+    scene::Scene scene =
+        scene::loadScene(std::string(GLINT_SOURCE_DIR) + "/scenes/sealed_room.json");
+    auto luminance = [](const image::Image& rgb) {
+        return 0.2126 * channelMean(rgb, 0) + 0.7152 * channelMean(rgb, 1) +
+               0.0722 * channelMean(rgb, 2);
+    };
+    const double inside = luminance(giOf(renderHybrid(gpu(), scene, {64, 36}, {}, 6).hdr));
+    scene.camera.position = {4.0f, 3.0f, 6.0f};
+    scene.camera.target = {0.0f, 1.0f, 0.0f};
+    const double outside =
+        luminance(renderHybrid(gpu(), scene, {64, 36}, {}, 6).hdr.withChannels({"R", "G", "B"}));
+    std::printf("[leak] GI inside %.5f, exterior luminance %.5f: %.3f%%\n", inside, outside,
+                100.0 * inside / outside);
+    // The issue's bound: at most 0.5% of the exterior above the reference's 0 (measured:
+    // 0.12% at 160x90).
+    EXPECT_LE(inside, 0.005 * outside);
+}
+
 TEST_F(GpuTest, GiOffDropsItsLightAndChannels) {
     const scene::Scene scene = scene::loadScene("cornell");
     const HybridRender on = renderHybrid(gpu(), scene, {64, 36}, {}, 4);
