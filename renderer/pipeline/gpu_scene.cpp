@@ -59,9 +59,11 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
             boundsMax_ = glm::max(boundsMax_, glm::vec3(p));
         }
     std::tie(detailMin_, detailMax_) = centralRange(data.triangles);
-    allLambertian_ =
-        std::all_of(data.materials.begin(), data.materials.end(),
-                    [](const shading::Material& m) { return shading::materialIsLambertian(m); });
+    for (const shading::Material& m : data.materials) {
+        allLambertian_ = allLambertian_ && shading::materialIsLambertian(m);
+        hasGlass_ = hasGlass_ || shading::materialIsTransmissive(m);
+        hasTranslucent_ = hasTranslucent_ || shading::materialIsTranslucent(m);
+    }
     // Order = binding order in gpu_scene_bindings.glsl.
     buffers_.push_back(upload(gpu, bvh.nodes));
     buffers_.push_back(upload(gpu, bvh.vertices));

@@ -33,6 +33,10 @@ public:
     // centroids, so a ground plane reaching far beyond the objects does not stretch it.
     // Whether every material is a single Lambertian layer (shading::materialIsLambertian).
     bool allLambertian() const { return allLambertian_; }
+    // Whether any material is glass (materialIsTransmissive) or translucent
+    // (materialIsTranslucent).
+    bool hasGlass() const { return hasGlass_; }
+    bool hasTranslucent() const { return hasTranslucent_; }
     glm::vec3 detailMin() const { return detailMin_; }
     glm::vec3 detailMax() const { return detailMax_; }
 
@@ -44,6 +48,7 @@ private:
     glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
     glm::vec3 detailMin_{0.0f}, detailMax_{0.0f};
     bool allLambertian_ = true;
+    bool hasGlass_ = false, hasTranslucent_ = false;
     std::vector<gpu::Buffer> buffers_;
     gpu::Buffer rayCounters_;
 };

@@ -7,6 +7,7 @@
 #include "passes/shadows/shadows_pass.hpp"
 #include "passes/sky/sky_pass.hpp"
 #include "passes/taa/taa_pass.hpp"
+#include "passes/transparency/transmission_passes.hpp"
 #include "passes/test_triangle/test_triangle_pass.hpp"
 #include "passes/tonemap/tonemap_pass.hpp"
 #include "pipeline/pass.hpp"
@@ -26,6 +27,8 @@ const std::vector<PassRegistration>& passRegistry() {
         ao::registration(),            // hybrid: ambient occlusion
         lighting::registration(),      // hybrid: direct lighting into the colour
         gi::registration(),            // hybrid: diffuse global illumination added to the colour
+        transparency::registration(),  // hybrid: light through glass added to the colour
+        translucency::registration(),  // hybrid: light through translucent surfaces
         reflections::registration(),   // hybrid: ray-traced reflections added to the colour
         taa::registration(),           // hybrid: temporal anti-aliasing of the colour
         pathtrace::registration(),     // path tracer

@@ -1,8 +1,8 @@
 // Direct lighting of a surface for the hybrid renderer, split by light so each term can take
 // its visibility from a screen-space signal (denoised shadow and AO buffers) instead of rays of
-// its own. The BSDF, light sampling and pdfs are the path tracer's. With `specular` false the
-// terms leave out the specular reflection lobe, which the reflection pass renders instead. The
-// includer provides the accessors of surface.glsl and lights.glsl.
+// its own. The BSDF, light sampling and pdfs are the path tracer's. The terms evaluate the lobes
+// they are given, leaving out those other passes render. The includer provides the accessors of
+// surface.glsl and lights.glsl.
 #ifndef GLINT_SHADING_HYBRID_LIGHTING_GLSL
 #define GLINT_SHADING_HYBRID_LIGHTING_GLSL
 
@@ -11,26 +11,44 @@
 
 GLINT_SHADING_BEGIN
 
-// f of the lobes the lighting evaluates: all, or all but the specular reflection.
-GLINT_FN vec3 lightingBsdf(IN(Material) m, IN(vec3) woLocal, IN(vec3) wiLocal, bool specular) {
+// Which lobes of f a lighting term evaluates: the lighting pass leaves out those another pass
+// renders (the specular reflection lobe while `reflections` is on, the transmission lobe of
+// glass while `transparency` is on, of translucent surfaces while `translucency` is on).
+const uint kLobeDiffuse = 1u;
+const uint kLobeSpecular = 2u;
+const uint kLobeTransmission = 4u;
+const uint kAllLobes = 7u;
+
+GLINT_FN vec3 selectedLobes(IN(BsdfLobes) f, uint lobes) {
+    vec3 sum = vec3(0.0f);
+    if ((lobes & kLobeDiffuse) != 0u)
+        sum += f.diffuse;
+    if ((lobes & kLobeSpecular) != 0u)
+        sum += f.specular;
+    if ((lobes & kLobeTransmission) != 0u)
+        sum += f.transmission;
+    return sum;
+}
+
+GLINT_FN vec3 lightingBsdf(IN(Material) m, IN(vec3) woLocal, IN(vec3) wiLocal, uint lobes) {
     BsdfLobes f = evaluateBsdfLobes(m, woLocal, wiLocal);
-    return specular ? lobeSum(f) : f.diffuse + f.transmission;
+    return lobes == kAllLobes ? lobeSum(f) : selectedLobes(f, lobes);
 }
 
 // The sun as a point-like source of its disc's irradiance, towards `wo`, unshadowed.
-GLINT_FN vec3 sunLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, bool specular) {
+GLINT_FN vec3 sunLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, uint lobes) {
     if (lights.probabilities.x <= 0.0f || lights.probabilities.y <= 0.0f)
         return vec3(0.0f);
     vec3 wi = vec3(lights.sunDirection);
     vec3 wiLocal = surfaceToLocal(s, wi);
-    vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, specular);
+    vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, lobes);
     // Radiance times the disc's solid angle: the irradiance of the disc the path tracer samples.
     return f * abs(wiLocal.z) * vec3(lights.sunRadiance) * lights.sunRadiance.w;
 }
 
 // One-sample estimate of the area lights' unshadowed contribution.
 GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo,
-                           IN(vec3) u, bool specular) {
+                           IN(vec3) u, uint lobes) {
     if (lights.probabilities.z < 0.5f)
         return vec3(0.0f);
     float share = 1.0f - lights.probabilities.x;
@@ -40,18 +58,18 @@ GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface
     if (!l.valid || l.pdf <= 0.0f)
         return vec3(0.0f);
     vec3 wiLocal = surfaceToLocal(s, l.direction);
-    vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, specular);
+    vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, lobes);
     return f * abs(wiLocal.z) * l.radiance * (share / l.pdf);
 }
 
 // One BSDF-sampled estimate of the environment's (sky without sun) unshadowed contribution.
 GLINT_FN vec3 skyLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, IN(vec3) u,
-                          bool specular) {
+                          uint lobes) {
     BsdfLobes f;
     BsdfSample b = sampleBsdfLobes(s.material, surfaceToLocal(s, wo), u, f);
     if (!b.valid)
         return vec3(0.0f);
-    vec3 weight = specular ? b.weight : (f.diffuse + f.transmission) * (abs(b.wi.z) / b.pdf);
+    vec3 weight = lobes == kAllLobes ? b.weight : selectedLobes(f, lobes) * (abs(b.wi.z) / b.pdf);
     return weight * environmentRadiance(lights, normalize(surfaceToWorld(s, b.wi)));
 }
 

@@ -105,6 +105,11 @@ GLINT_FN float translucency(IN(MaterialLayer) layer) {
     return clamp(layer.base.y, 0.0f, 1.0f);
 }
 
+// An opaque base that passes some of its diffuse light to the back side.
+GLINT_FN bool materialIsTranslucent(IN(Material) m) {
+    return !materialIsTransmissive(m) && translucency(m.layers[baseLayerIndex(m)]) > 0.0f;
+}
+
 // Relative index of a Dielectric base seen from the side of wo. It is taken against the outside
 // medium even under coats: parallel layers do not change where refracted light goes (Snell's
 // invariant), and coats then only attenuate, through their crossings.

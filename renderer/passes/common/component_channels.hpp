@@ -9,7 +9,8 @@
 
 namespace glint {
 
-// Appends the RGB of `target` (RGBA32F, the image's size) as the component's channels.
+// Appends the RGB of `target` (RGBA32F, the image's size) as the component's channels, or adds
+// it to them when the image has them already (two passes rendering parts of one component).
 void appendComponentChannels(gpu::Context& gpu, image::Image& image, gpu::Texture& target,
                              std::string_view component);
 

@@ -29,7 +29,7 @@ std::string scratchTarget(const std::string& owner) {
 
 } // namespace
 
-PassRegistration SignalDenoiser::addTo(PassRegistration pass) {
+PassRegistration SignalDenoiser::addTo(PassRegistration pass, int spatialPasses) {
     const std::string& owner = pass.name;
     pass.io = combine(
         std::move(pass.io),
@@ -40,13 +40,14 @@ PassRegistration SignalDenoiser::addTo(PassRegistration pass) {
                       vk::ImageUsageFlagBits::eStorage, "the denoiser's spatial ping-pong image"}},
          .reads = {required(kNormalDepth), required(kNormalDepth + kPreviousSuffix),
                    required("gbuffer.motion")}});
-    pass.settings.insert(pass.settings.end(),
-                         {{owner + ".denoise", SettingType::Bool, 1.0, 0.0, 1.0,
-                           "temporal + spatial denoising of the " + owner + " signal"},
-                          {owner + ".denoise.temporal_alpha", SettingType::Float, 0.1, 0.01, 1.0,
-                           "weight of the new frame in the temporal average (1: no history)"},
-                          {owner + ".denoise.spatial_passes", SettingType::Int, 2.0, 0.0, 4.0,
-                           "edge-aware a-trous filter iterations (0: temporal only)"}});
+    pass.settings.insert(
+        pass.settings.end(),
+        {{owner + ".denoise", SettingType::Bool, 1.0, 0.0, 1.0,
+          "temporal + spatial denoising of the " + owner + " signal"},
+         {owner + ".denoise.temporal_alpha", SettingType::Float, 0.1, 0.01, 1.0,
+          "weight of the new frame in the temporal average (1: no history)"},
+         {owner + ".denoise.spatial_passes", SettingType::Int, double(spatialPasses), 0.0, 4.0,
+          "edge-aware a-trous filter iterations (0: temporal only)"}});
     return pass;
 }
 

@@ -22,8 +22,8 @@ public:
     // The registration of a pass that records a denoiser, with what the denoiser adds: the
     // targets it creates (its history `<owner>.denoise.accumulated` and a scratch image) and
     // reads (the G-buffer's normals, depth and motion), and the keys `<owner>.denoise`,
-    // `.temporal_alpha`, `.spatial_passes`.
-    static PassRegistration addTo(PassRegistration owner);
+    // `.temporal_alpha`, `.spatial_passes` (default `spatialPasses`).
+    static PassRegistration addTo(PassRegistration owner, int spatialPasses = 2);
 
 private:
     void spatial(PassContext& context, const std::string& source, const std::string& destination,

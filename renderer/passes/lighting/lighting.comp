@@ -15,8 +15,11 @@ layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D shado
 layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D occlusion;
 layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform writeonly image2D hdrColor;
 
-// 0 when the reflection pass renders the specular reflection lobe.
+// 0 where another pass renders the lobe: the reflection pass the specular reflection lobe, the
+// transparency pass glass's transmission, the translucency pass that of translucent surfaces.
 layout(constant_id = 0) const uint kSpecular = 1u;
+layout(constant_id = 1) const uint kGlassTransmission = 1u;
+layout(constant_id = 2) const uint kTranslucentTransmission = 1u;
 
 layout(push_constant) uniform Parameters {
     uvec4 samples; // x: area-light samples, y: sky samples
@@ -42,18 +45,21 @@ void main() {
     Rng rng = makeRng(uint(pixel.y * frameSize().x + pixel.x), frame.frame.x,
                       frame.frame.y ^ kLightingStream);
     vec3 radiance = s.emitting ? s.emission : vec3(0.0);
-    bool specular = kSpecular != 0u;
-    radiance += sunLighting(lights, s, wo, specular) * shadow.x;
+    bool ownTransmission =
+        s.transmissive ? kGlassTransmission != 0u : kTranslucentTransmission != 0u;
+    uint lobes = kLobeDiffuse | (kSpecular != 0u ? kLobeSpecular : 0u) |
+                 (ownTransmission ? kLobeTransmission : 0u);
+    radiance += sunLighting(lights, s, wo, lobes) * shadow.x;
     vec3 area = vec3(0.0);
     for (uint i = 0u; i < parameters.samples.x; ++i)
         area += areaLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),
-                             specular);
+                             lobes);
     if (parameters.samples.x > 0u)
         radiance += area / float(parameters.samples.x) * shadow.y;
     vec3 sky = vec3(0.0);
     for (uint i = 0u; i < parameters.samples.y; ++i)
         sky += skyLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),
-                           specular);
+                           lobes);
     if (parameters.samples.y > 0u)
         radiance += sky / float(parameters.samples.y) * ao;
     imageStore(hdrColor, pixel, vec4(radiance, 1.0));

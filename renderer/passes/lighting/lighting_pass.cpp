@@ -13,7 +13,9 @@ public:
         : stage_(gpu, passes_lighting_lighting_comp,
                  {"gbuffer.visibility", "shadows.visibility", "ao.visibility", kColorTarget},
                  {.pushConstantBytes = sizeof(glm::uvec4),
-                  .specialization = {settings.getBool("reflections") ? 0u : 1u}})
+                  .specialization = {settings.getBool("reflections") ? 0u : 1u,
+                                     settings.getBool("transparency") ? 0u : 1u,
+                                     settings.getBool("translucency") ? 0u : 1u}})
         , samples_(static_cast<std::uint32_t>(settings.getInt("lighting.area_samples")),
                    static_cast<std::uint32_t>(settings.getInt("lighting.sky_samples")), 0u, 0u) {}
 
@@ -32,7 +34,7 @@ PassRegistration registration() {
     return {
         "lighting",
         "direct lighting of the layered materials: sun, area lights, sky, emission (without the "
-        "specular reflection lobe while the reflection pass renders it)",
+        "lobes the reflection, transparency and translucency passes render while they are on)",
         frames::kHybrid,
         false,
         {.creates = {},

@@ -227,13 +227,7 @@ INSTANTIATE_TEST_SUITE_P(Settings, GiSwitches,
                          ::testing::Values("gi.probes=4", "gi.rays_per_probe=32",
                                            "gi.hysteresis=0.5", "gi.bias=0.5", "gi.depth=0",
                                            "gi.reset_updates=1", "gi.albedo_samples=1"),
-                         [](const auto& info) {
-                             std::string name = info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return name;
-                         });
+                         [](const auto& info) { return testNameOf(info.param); });
 
 TEST_F(GpuTest, GiRerenderIsBitIdentical) {
     const scene::Scene scene = scene::loadScene("glass");

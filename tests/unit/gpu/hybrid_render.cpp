@@ -3,6 +3,7 @@
 #include "pipeline/frame_loop.hpp"
 #include "reference/path_tracer.hpp"
 
+#include <cctype>
 #include <stdexcept>
 
 using namespace glint;
@@ -40,4 +41,11 @@ double channelMean(const image::Image& rgb, int channel) {
     for (std::size_t p = 0; p < rgb.pixelCount(); ++p)
         sum += rgb.pixels[p * 3 + channel];
     return sum / double(rgb.pixelCount());
+}
+
+std::string testNameOf(std::string assignment) {
+    for (char& c : assignment)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return assignment;
 }

@@ -25,3 +25,6 @@ glint::image::Image referenceRender(const glint::scene::Scene& scene, vk::Extent
 
 // The mean of channel `channel` of an R, G, B image.
 double channelMean(const glint::image::Image& rgb, int channel);
+
+// A setting assignment as a test name: every character that is not a letter or digit becomes _.
+std::string testNameOf(std::string assignment);

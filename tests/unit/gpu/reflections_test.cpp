@@ -132,13 +132,7 @@ INSTANTIATE_TEST_SUITE_P(Stages, ReflectionSwitches,
                                            "reflections.temporal.clip_gamma=0.5",
                                            "reflections.temporal=0", "reflections.bilateral=0",
                                            "reflections.bilateral.threshold=0"),
-                         [](const auto& info) {
-                             std::string name = info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return name;
-                         });
+                         [](const auto& info) { return testNameOf(info.param); });
 
 TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
     const scene::Scene scene = scene::loadScene("shiny");
