@@ -92,9 +92,8 @@ public:
                   .ownImages = 2}) {}
 
     void record(PassContext& context) override {
-        // The cache restarts with the frame's history (first frame, camera cut, resize, scene).
-        if (context.resources.targets.framesSinceReset() == 0)
-            updates_ = 0;
+        // The cache is in world space: a camera cut keeps it. It starts anew with the pass,
+        // which the frame creates again on a resize or a new scene.
         if (updates_ == 0 && resetUpdates_ > 1) {
             // After a reset the cache starts with this many bounces (each update adds one),
             // timed apart from the frames that follow.
@@ -184,7 +183,7 @@ private:
     std::uint32_t depth_;
     bool follows_;
     std::uint32_t resetUpdates_;
-    std::uint32_t updates_ = 0; // since the last reset
+    std::uint32_t updates_ = 0; // since the cache started
     std::unique_ptr<gpu::Texture> irradiance_, distance_, rays_, follow_;
     ComputeStage trace_, followStage_, projectIrradiance_, projectDistance_, apply_;
 };

@@ -4,6 +4,7 @@
 #include "hybrid_render.hpp"
 #include "image/components.hpp"
 #include "passes/gi/probe_grid.glsl"
+#include "pipeline/frame_loop.hpp"
 #include "scene/loader.hpp"
 #include "scene/shapes.hpp"
 
@@ -199,6 +200,26 @@ TEST_F(GpuTest, GiDoesNotLeakIntoASealedRoomBesideASunlitYard) {
     // The bound: at most 0.5% of the exterior above the reference's 0 (measured:
     // 0.12% at 160x90).
     EXPECT_LE(inside, 0.005 * outside);
+}
+
+TEST_F(GpuTest, GiCacheOutlivesACameraCut) {
+    // One update on a fresh start: a fresh cache holds one bounce, a kept one many.
+    const scene::Scene scene = scene::loadScene("cornell");
+    Settings settings = defaultSettings();
+    settings.assign("gi.reset_updates=1");
+    scene::Camera moved = scene.camera;
+    moved.position += glm::vec3(0.1f, 0.05f, 0.0f);
+    auto giMean = [](FrameLoop& loop) { return channelMean(giOf(loop.readHdrImage()), 0); };
+    FrameLoop kept(gpu(), {64, 36}, settings, RenderMode::Hybrid, &scene);
+    kept.run({.frames = 8});
+    kept.setCamera(moved);
+    kept.run({.frames = 1});
+    scene::Scene movedScene = scene;
+    movedScene.camera = moved;
+    FrameLoop fresh(gpu(), {64, 36}, settings, RenderMode::Hybrid, &movedScene);
+    fresh.run({.frames = 1});
+    std::printf("[cut] GI after the cut %.5f, fresh %.5f\n", giMean(kept), giMean(fresh));
+    EXPECT_GT(giMean(kept), 1.1 * giMean(fresh));
 }
 
 TEST_F(GpuTest, GiOffDropsItsLightAndChannels) {
