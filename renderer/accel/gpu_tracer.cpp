@@ -95,4 +95,25 @@ TraceRun GpuRayTracer::trace(std::span<const shading::Ray> rays, TraceMode mode,
     return run;
 }
 
+std::vector<double> GpuRayTracer::refit(const GpuBvh& bvh, const RefitPlan& plan,
+                                        const WorldTriangles& moved, int repetitions) {
+    const std::vector<glm::vec4> vertices = leafOrderedVertices(bvh, moved);
+    gpu::uploadToBuffer(gpu_, vertices_, std::as_bytes(std::span(vertices)));
+    const BvhRefit refit(gpu_, plan);
+    gpu::GpuProfiler profiler(gpu_, 1, 1);
+    std::vector<double> gpuMs;
+    for (int r = 0; r < repetitions; ++r) { // refitting the same positions again changes nothing
+        gpu_.submitAndWait([&](vk::CommandBuffer cmd) {
+            profiler.beginFrame(cmd, r);
+            {
+                gpu::GpuProfiler::Scope scope(profiler, cmd, "refit");
+                refit.record(cmd, nodes_, vertices_);
+            }
+            profiler.endFrame(cmd);
+        });
+        gpuMs.push_back(profiler.collect(r).scopes.at(0).gpuMs);
+    }
+    return gpuMs;
+}
+
 } // namespace glint::accel

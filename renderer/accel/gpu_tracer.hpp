@@ -3,6 +3,7 @@
 // timestamps. The BVH is uploaded once; ray and hit buffers are sized per batch.
 
 #include "accel/bvh.hpp"
+#include "accel/bvh_refit.hpp"
 #include "gpu/pipelines.hpp"
 #include "gpu/resources.hpp"
 #include "shading/ray.glsl"
@@ -25,6 +26,11 @@ public:
     ~GpuRayTracer();
 
     TraceRun trace(std::span<const shading::Ray> rays, TraceMode mode, int repetitions = 1);
+    // Moves the triangles of `bvh` (the tree this tracer was made with) to `moved` (the same
+    // triangles elsewhere) and refits the uploaded tree on the GPU by `plan`; returns the GPU
+    // time of each of `repetitions` refits, ms.
+    std::vector<double> refit(const GpuBvh& bvh, const RefitPlan& plan, const WorldTriangles& moved,
+                              int repetitions = 1);
 
 private:
     gpu::Context& gpu_;

@@ -21,6 +21,9 @@ struct WorldTriangles {
     }
 };
 
+// Every instance at Instance::transform (a moving one at its time-0 pose).
 WorldTriangles flattenTriangles(const scene::Scene& scene);
+// Every instance at its pose at `time` seconds.
+WorldTriangles flattenTrianglesAt(const scene::Scene& scene, float time);
 
 } // namespace glint::accel

@@ -7,6 +7,7 @@
 #include "scene/loader.hpp"
 
 #include <iostream>
+#include <optional>
 
 namespace glint::cli {
 
@@ -17,6 +18,7 @@ struct ReferenceCommandOptions {
     reference::ReferenceOptions render;
     std::string out;
     std::string store;
+    std::optional<float> time; // pose the scene at this animation time
 };
 
 void run(const ReferenceCommandOptions& options) {
@@ -27,7 +29,11 @@ void run(const ReferenceCommandOptions& options) {
         throw InputError("impossible resolution " + std::to_string(options.render.width) + "x" +
                          std::to_string(options.render.height) +
                          ": each side must be in [1, 16384]");
-    const scene::Scene scene = scene::loadScene(options.scene);
+    if (options.time && !options.store.empty())
+        throw InputError("reference: --time renders one pose of an animation; write it with --out "
+                         "(the store keeps the still scenes the sweeps score)");
+    const scene::Scene loaded = scene::loadScene(options.scene);
+    const scene::Scene scene = options.time ? scene::posedAt(loaded, *options.time) : loaded;
     reference::ReferenceInfo info{.scene = options.scene,
                                   .width = options.render.width,
                                   .height = options.render.height,
@@ -65,10 +71,14 @@ void registerReferenceCommand(CLI::App& app) {
                     ->check(CLI::Range(1u, 1u << 24))
                     ->capture_default_str();
     command
-        ->add_option("--time", options->render.timeSeconds,
+        ->add_option("--seconds", options->render.timeSeconds,
                      "render whole passes until this many seconds are spent")
         ->check(CLI::PositiveNumber)
         ->excludes(spp);
+    command
+        ->add_option("--time", options->time,
+                     "pose the scene's moving objects and camera at this animation time, s")
+        ->check(CLI::NonNegativeNumber);
     command->add_option("--seed", options->render.seed, "random seed")->capture_default_str();
     command->add_option("--threads", options->render.threads, "threads (0: every core)")
         ->check(CLI::NonNegativeNumber)

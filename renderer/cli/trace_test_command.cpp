@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <optional>
 
 namespace glint::cli {
 
@@ -26,6 +27,7 @@ struct TraceTestOptions {
     int repetitions = 5;
     double minAgreement = 0.9999;
     bool json = false;
+    std::optional<float> time; // refit to the scene's pose at this time
 };
 
 template <typename F> double wallMs(F&& f) {
@@ -95,15 +97,35 @@ SubsetResult compareAny(accel::GpuRayTracer& gpu, const accel::EmbreeScene& embr
 }
 
 void run(const TraceTestOptions& options) {
-    const scene::Scene scene = scene::loadScene(options.scene);
-    const accel::WorldTriangles triangles = accel::flattenTriangles(scene);
-    if (triangles.size() == 0)
+    const scene::Scene loaded = scene::loadScene(options.scene);
+    const accel::WorldTriangles rest = accel::flattenTriangles(loaded);
+    if (rest.size() == 0)
         throw InputError(options.scene + ": the scene has no triangles to trace");
     accel::GpuBvh bvh;
-    const double buildMs = wallMs([&] { bvh = accel::buildBvh(triangles); });
-    const accel::EmbreeScene embree(triangles);
+    const double buildMs = wallMs([&] { bvh = accel::buildBvh(rest); });
     gpu::Context context(options.gpu.contextOptions());
     accel::GpuRayTracer tracer(context, bvh);
+    // With --time the tree built at rest is refitted to the pose at that time, and Embree
+    // builds the posed scene afresh.
+    const scene::Scene scene = options.time ? scene::posedAt(loaded, *options.time) : loaded;
+    const accel::WorldTriangles triangles = options.time ? accel::flattenTriangles(scene) : rest;
+    json refit;
+    if (options.time) {
+        std::vector<bool> moves;
+        for (const scene::Instance& instance : loaded.instances)
+            moves.push_back(instance.moves());
+        const accel::RefitPlan plan = accel::planRefit(bvh, moves);
+        const double refitMs = median(tracer.refit(bvh, plan, triangles, options.repetitions));
+        const double rebuildMs = medianWallMs(options.repetitions, [&] {
+            accel::buildBvh(triangles, {.quality = accel::BuildQuality::Medium});
+        });
+        refit = {{"time", *options.time},
+                 {"refitted_nodes", plan.entries.size()},
+                 {"moving_references", plan.movingReferences.size()},
+                 {"refit_gpu_ms", refitMs},
+                 {"rebuild_ms", rebuildMs}};
+    }
+    const accel::EmbreeScene embree(triangles);
 
     const float tolerance = 1e-4f * scene.worldBounds().extent();
     const std::size_t coherentCount = options.rays / 2;
@@ -137,6 +159,8 @@ void run(const TraceTestOptions& options) {
                      {"depth", bvh.stats.depth},
                      {"sah_cost", bvh.stats.sahCost},
                      {"build_ms", buildMs}};
+    if (options.time)
+        result["refit"] = refit;
     if (options.json) {
         std::cout << result.dump(2) << "\n";
     } else {
@@ -152,6 +176,12 @@ void run(const TraceTestOptions& options) {
         line("coherent", result["coherent"]);
         line("incoherent", result["incoherent"]);
         line("any-hit", result["any_hit"]);
+        if (options.time)
+            std::cout << "refitted to t = " << *options.time << " s: " << refit["refitted_nodes"]
+                      << " nodes over " << refit["moving_references"]
+                      << " moving triangle references in " << refit["refit_gpu_ms"]
+                      << " ms (GPU, median); a rebuild without spatial splits takes "
+                      << refit["rebuild_ms"] << " ms (host)\n";
     }
     const double worst = std::min({result["agree_fraction"].get<double>(),
                                    result["any_hit"]["agree_fraction"].get<double>()});
@@ -182,6 +212,10 @@ void registerTraceTestCommand(CLI::App& app) {
                      "exit 1 when the agreeing fraction is below this")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
+    command
+        ->add_option("--time", options->time,
+                     "refit the tree to the scene's pose at this animation time, s, and trace that")
+        ->check(CLI::NonNegativeNumber);
     command->add_flag("--json", options->json, "print JSON");
     command->callback([options] { run(*options); });
 }

@@ -136,6 +136,17 @@ ImageState transferDestination() {
 }
 } // namespace states
 
+void recordBufferUpdate(vk::CommandBuffer cmd, const Buffer& destination,
+                        std::span<const std::byte> data, vk::DeviceSize offset) {
+    if (offset + data.size() > destination.size())
+        throw std::invalid_argument("recordBufferUpdate: data beyond the buffer's end");
+    constexpr std::size_t kMaxUpdateBytes = 65536; // vkCmdUpdateBuffer's limit
+    for (std::size_t done = 0; done < data.size(); done += kMaxUpdateBytes) {
+        const std::size_t bytes = std::min(kMaxUpdateBytes, data.size() - done);
+        cmd.updateBuffer(destination.handle(), offset + done, bytes, data.data() + done);
+    }
+}
+
 void uploadToBuffer(Context& context, const Buffer& destination, std::span<const std::byte> data) {
     if (data.size() > destination.size())
         throw std::invalid_argument("uploadToBuffer: data larger than the buffer");

@@ -91,6 +91,12 @@ void transition(vk::CommandBuffer cmd, std::span<Texture* const> textures, const
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits.
 void uploadToBuffer(Context& context, const Buffer& destination, std::span<const std::byte> data);
 
+// Records writes of `data` into `destination` at `offset` inside the command buffer (no staging
+// buffer to keep alive: the bytes travel with the commands), 64 KiB per command as Vulkan allows.
+// The caller orders it with barriers.
+void recordBufferUpdate(vk::CommandBuffer cmd, const Buffer& destination,
+                        std::span<const std::byte> data, vk::DeviceSize offset = 0);
+
 // Copies tightly packed texels into the whole of a colour texture (created with eTransferDst)
 // through a staging buffer and waits.
 void uploadToTexture(Context& context, Texture& destination, std::span<const std::byte> texels);

@@ -17,6 +17,7 @@ endfunction()
 glint_add_pass(common)
 glint_add_pass(denoise)
 
+glint_add_pass(accel_update)
 glint_add_pass(sky)
 glint_add_pass(test_triangle)
 glint_add_pass(gbuffer)

@@ -1,5 +1,5 @@
-// What every hybrid compute pass binds first: the scene (bindings 0..11, see
-// gpu_scene_bindings.glsl) and the frame constants (binding 12). A pass's own bindings start at
+// What every hybrid compute pass binds first: the scene (bindings 0..12, see
+// gpu_scene_bindings.glsl) and the frame constants (binding 13). A pass's own bindings start at
 // GLINT_PASS_BINDING (FrameResources::kFirstPassBinding).
 #ifndef GLINT_PIPELINE_FRAME_BINDINGS_GLSL
 #define GLINT_PIPELINE_FRAME_BINDINGS_GLSL
@@ -8,9 +8,9 @@
 #include "pipeline/gpu_scene_bindings.glsl"
 #include "shading/camera.glsl"
 
-#define GLINT_PASS_BINDING 13
+#define GLINT_PASS_BINDING 14
 
-layout(binding = 12, std430) readonly buffer Frame { FrameConstants frame; };
+layout(binding = 13, std430) readonly buffer Frame { FrameConstants frame; };
 
 ivec2 frameSize() { return ivec2(frame.frame.zw); }
 

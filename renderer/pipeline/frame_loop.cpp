@@ -13,6 +13,8 @@ namespace glint {
 
 namespace {
 
+constexpr float kFramesPerSecond = 30.0f; // animation time of frame i: i / 30 s
+
 // Without a scene: at the origin, looking down -z from slightly above the horizon.
 scene::Camera defaultCamera(const Settings& settings) {
     scene::Camera camera;
@@ -20,28 +22,6 @@ scene::Camera defaultCamera(const Settings& settings) {
     camera.target = glm::vec3(0.0f, 0.15f, -1.0f);
     camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
     camera.verticalFovDegrees = settings.getFloat("camera.fov");
-    return camera;
-}
-
-// The camera at `time` seconds along its path (linear between keyframes, clamped at the ends).
-scene::Camera cameraAt(scene::Camera camera, float time) {
-    const auto& path = camera.path;
-    if (path.empty())
-        return camera;
-    std::size_t next = 0;
-    while (next < path.size() && path[next].time < time)
-        ++next;
-    if (next == 0 || next == path.size()) {
-        const scene::CameraKey& end = next == 0 ? path.front() : path.back();
-        camera.position = end.position;
-        camera.target = end.target;
-        return camera;
-    }
-    const scene::CameraKey& a = path[next - 1];
-    const scene::CameraKey& b = path[next];
-    const float t = (time - a.time) / std::max(b.time - a.time, 1e-6f);
-    camera.position = glm::mix(a.position, b.position, t);
-    camera.target = glm::mix(a.target, b.target, t);
     return camera;
 }
 
@@ -108,7 +88,8 @@ FrameLoop::FrameLoop(gpu::Context& gpu, vk::Extent2D extent, const Settings& set
 void FrameLoop::createPasses() {
     passes_.clear();
     for (const PassRegistration* registration : enabled_)
-        passes_.emplace_back(registration->name, registration->create(gpu_, resources_, settings_));
+        if (auto pass = registration->create(gpu_, resources_, settings_))
+            passes_.emplace_back(registration->name, std::move(pass)); // null: nothing to do
 }
 
 void FrameLoop::setCamera(const scene::Camera& camera) {
@@ -138,12 +119,17 @@ void FrameLoop::beginFrame(vk::CommandBuffer cmd, std::uint64_t frame) {
     const bool fresh = resources_.targets.framesSinceReset() == 0;
     resources_.previousCamera = resources_.camera;
     const glm::vec2 previousJitter = resources_.jitter;
+    resources_.previousTime = resources_.time;
+    resources_.time = float(frame) / kFramesPerSecond;
     if (scene_ && animate_)
-        resources_.camera = cameraView(cameraAt(camera_, float(frame) / 30.0f), resources_.extent);
+        resources_.camera =
+            cameraView(scene::cameraAt(camera_, resources_.time), resources_.extent);
     resources_.jitter = jitter_ ? jitterOf(frame) : glm::vec2(0.0f);
     // A frame that starts its history afresh has no previous camera to move from.
-    if (fresh)
+    if (fresh) {
         resources_.previousCamera = resources_.camera;
+        resources_.previousTime = resources_.time;
+    }
     const shading::FrameConstants constants{
         pinholeCamera(resources_.camera), pinholeCamera(resources_.previousCamera),
         glm::vec4(resources_.jitter, fresh ? resources_.jitter : previousJitter),

@@ -8,8 +8,11 @@ namespace glint {
 
 namespace {
 
-template <typename T> gpu::Buffer upload(gpu::Context& gpu, const std::vector<T>& data) {
-    const std::size_t bytes = std::max<std::size_t>(data.size() * sizeof(T), 16);
+// `capacity`: elements the buffer must be able to hold later (a rebuilt BVH), at least data's.
+template <typename T>
+gpu::Buffer upload(gpu::Context& gpu, const std::vector<T>& data, std::size_t capacity = 0) {
+    const std::size_t bytes =
+        std::max<std::size_t>(std::max(data.size(), capacity) * sizeof(T), 16);
     gpu::Buffer buffer(
         gpu, bytes, vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
         gpu::MemoryUse::DeviceLocal);
@@ -35,6 +38,28 @@ std::pair<glm::vec3, glm::vec3> centralRange(const std::vector<shading::Triangle
         high[axis] = coordinates[last - last / 100];
     }
     return {low, high};
+}
+
+MovingGeometry movingGeometry(const scene::Scene& scene, const shading::SceneData& data,
+                              const accel::GpuBvh& bvh) {
+    MovingGeometry moving;
+    std::vector<bool> moves(scene.instances.size(), false);
+    for (std::uint32_t i = 0; i < scene.instances.size(); ++i) {
+        if (!scene.instances[i].moves())
+            continue;
+        moves[i] = true;
+        const auto slot = static_cast<std::uint32_t>(moving.instances.size());
+        moving.instances.push_back(i);
+        const std::uint32_t first = data.instanceFirstTriangle[i];
+        const auto count =
+            static_cast<std::uint32_t>(scene.meshes[scene.instances[i].mesh].triangles.size());
+        for (std::uint32_t t = first; t < first + count; ++t) {
+            moving.triangles.emplace_back(t, slot);
+            moving.rest.push_back(data.triangles[t]);
+        }
+    }
+    moving.refit = accel::planRefit(bvh, moves);
+    return moving;
 }
 
 } // namespace
@@ -64,10 +89,15 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
         hasGlass_ = hasGlass_ || shading::materialIsTransmissive(m);
         hasTranslucent_ = hasTranslucent_ || shading::materialIsTranslucent(m);
     }
-    // Order = binding order in gpu_scene_bindings.glsl.
-    buffers_.push_back(upload(gpu, bvh.nodes));
-    buffers_.push_back(upload(gpu, bvh.vertices));
-    buffers_.push_back(upload(gpu, bvh.ids));
+    // A moving scene's BVH may be rebuilt without spatial splits: at most one node and one
+    // reference per triangle.
+    const std::size_t rebuilt = scene.hasMotion() ? triangles.size() : 0;
+    if (scene.hasMotion())
+        moving_ = movingGeometry(scene, data, bvh);
+    // Order = binding order in gpu_scene_bindings.glsl (SceneBuffer).
+    buffers_.push_back(upload(gpu, bvh.nodes, shading::kBvhNodeWords * rebuilt));
+    buffers_.push_back(upload(gpu, bvh.vertices, 3 * rebuilt));
+    buffers_.push_back(upload(gpu, bvh.ids, rebuilt));
     buffers_.push_back(upload(gpu, data.triangles));
     buffers_.push_back(upload(gpu, data.instanceFirstTriangle));
     buffers_.push_back(upload(gpu, data.materials));
@@ -76,6 +106,8 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
     buffers_.push_back(upload(gpu, data.texels));
     buffers_.push_back(upload(gpu, data.emissive));
     buffers_.push_back(upload(gpu, std::vector<shading::SceneLights>{data.lights}));
+    buffers_.push_back(
+        upload(gpu, std::vector<glm::mat4>(scene.instances.size(), glm::mat4(1.0f))));
 }
 
 void GpuScene::bind(gpu::DescriptorWrites& writes, std::uint32_t first) const {

@@ -1,19 +1,49 @@
 #pragma once
 // A scene on the GPU: the BVH (accel/bvh.hpp) and the shared integrator's scene data
 // (shading/scene_data.hpp) in storage buffers, bound at consecutive bindings as
-// pipeline/gpu_scene_bindings.glsl declares them, and the ray counters that every traversal in
-// a shader adds to (rays traced, BVH inner nodes visited: two 64-bit counts as 32-bit word pairs).
+// pipeline/gpu_scene_bindings.glsl declares them, each instance's motion since the previous
+// frame, and the ray counters that every traversal in a shader adds to (rays traced, BVH inner
+// nodes visited: two 64-bit counts as 32-bit word pairs). The buffers hold the scene at time 0;
+// the accel.update pass moves the moving instances (passes/accel_update/).
 
 #include "accel/bvh.hpp"
+#include "accel/bvh_refit.hpp"
 #include "gpu/pipelines.hpp"
 #include "gpu/resources.hpp"
 #include "shading/scene_data.hpp"
 
+#include <optional>
+
 namespace glint {
+
+// What moves in a scene, for the accel.update pass.
+struct MovingGeometry {
+    std::vector<std::uint32_t> instances; // the moving instances
+    // Their triangles: (world triangle, index into `instances`), with their data at time 0.
+    std::vector<glm::uvec2> triangles;
+    std::vector<shading::TriangleData> rest;
+    accel::RefitPlan refit; // of the BVH as built
+};
+
+// The scene's buffers, in binding order.
+enum class SceneBuffer : std::uint32_t {
+    BvhNodes,
+    BvhVertices,
+    BvhIds,
+    Triangles,
+    InstanceFirstTriangle,
+    Materials,
+    MaterialTextures,
+    Textures,
+    Texels,
+    Emissive,
+    Lights,
+    InstanceMotion, // per instance: mat4 from this frame's world position to the previous one's
+};
 
 class GpuScene {
 public:
-    static constexpr std::uint32_t kBindingCount = 12;
+    static constexpr std::uint32_t kBindingCount = 13;
 
     GpuScene(gpu::Context& gpu, const scene::Scene& scene);
 
@@ -26,19 +56,24 @@ public:
     const accel::BvhStats& bvhStats() const { return bvhStats_; }
     std::uint32_t triangleCount() const { return triangleCount_; }
     const shading::SceneLights& lights() const { return lights_; }
+    const gpu::Buffer& buffer(SceneBuffer which) const {
+        return buffers_[static_cast<std::uint32_t>(which)];
+    }
+    // Null when nothing in the scene moves.
+    const MovingGeometry* moving() const { return moving_ ? &*moving_ : nullptr; }
     // World-space bounds of every triangle.
     glm::vec3 boundsMin() const { return boundsMin_; }
     glm::vec3 boundsMax() const { return boundsMax_; }
     // Where the scene's detail is: on each axis, the range of the central 98% of triangle
     // centroids, so a ground plane reaching far beyond the objects does not stretch it.
+    glm::vec3 detailMin() const { return detailMin_; }
+    glm::vec3 detailMax() const { return detailMax_; }
     // Whether every material is a single Lambertian layer (shading::materialIsLambertian).
     bool allLambertian() const { return allLambertian_; }
     // Whether any material is glass (materialIsTransmissive) or translucent
     // (materialIsTranslucent).
     bool hasGlass() const { return hasGlass_; }
     bool hasTranslucent() const { return hasTranslucent_; }
-    glm::vec3 detailMin() const { return detailMin_; }
-    glm::vec3 detailMax() const { return detailMax_; }
 
 private:
     const scene::Scene& scene_;
@@ -51,6 +86,7 @@ private:
     bool hasGlass_ = false, hasTranslucent_ = false;
     std::vector<gpu::Buffer> buffers_;
     gpu::Buffer rayCounters_;
+    std::optional<MovingGeometry> moving_;
 };
 
 } // namespace glint

@@ -1,4 +1,4 @@
-// GPU side of GpuScene: declares its buffers at bindings GLINT_SCENE_BINDING + 0..11 (define it
+// GPU side of GpuScene: declares its buffers at bindings GLINT_SCENE_BINDING + 0..12 (define it
 // before including) and provides the accessors the shared shading code reads the scene through,
 // with the compute BVH traversal as the ray tracer. Every ray traced through GLINT_TRACE_CLOSEST
 // and GLINT_TRACE_ANY is counted, with the BVH inner nodes it visited, in the scene's ray
@@ -20,7 +20,10 @@ layout(binding = GLINT_SCENE_BINDING + 8, std430) readonly buffer SceneTexels { 
 layout(binding = GLINT_SCENE_BINDING + 9, std430) readonly buffer SceneEmissive { EmissiveTriangle sceneEmissive[]; };
 layout(binding = GLINT_SCENE_BINDING + 10, std430) readonly buffer SceneLightData { SceneLights sceneLights; };
 // 64-bit counts as (low, high) words: rays traced, then BVH inner nodes visited.
-layout(binding = GLINT_SCENE_BINDING + 11, std430) buffer SceneRayCounters { uint sceneRayCounters[4]; };
+// Per instance: from this frame's world space to where the same point of the instance was in the
+// previous frame (identity for a static instance).
+layout(binding = GLINT_SCENE_BINDING + 11, std430) readonly buffer SceneInstanceMotion { mat4 sceneToPreviousFrame[]; };
+layout(binding = GLINT_SCENE_BINDING + 12, std430) buffer SceneRayCounters { uint sceneRayCounters[4]; };
 
 #extension GL_KHR_shader_subgroup_arithmetic : require
 

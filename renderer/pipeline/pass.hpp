@@ -40,11 +40,13 @@ struct FrameResources {
     FrameTargets targets;            // every declared target, by name
     // shading::FrameConstants of the frame being recorded (cameras, jitter, frame index).
     std::unique_ptr<gpu::Buffer> frameConstants;
+    float time = 0.0f;         // animation time of this frame, s (frame index / 30)
+    float previousTime = 0.0f; // the previous frame's (this frame's after a history reset)
 
-    // Hybrid passes bind the scene at 0..11 and the frame constants at 12
+    // Hybrid passes bind the scene at 0..12 and the frame constants at 13
     // (pipeline/frame_bindings.glsl); their own bindings follow from kFirstPassBinding, which
     // the shaders know as GLINT_PASS_BINDING.
-    static constexpr std::uint32_t kFirstPassBinding = 13;
+    static constexpr std::uint32_t kFirstPassBinding = 14;
     static std::vector<vk::DescriptorType> frameBindingTypes();
     void bindFrame(gpu::DescriptorWrites& writes) const;
 };
@@ -91,6 +93,8 @@ struct PassRegistration {
     unsigned frames; // bits of frames::
     bool optional;   // has an on/off key named after the pass
     PassIo io;       // what it reads and writes
+    // May return null when the pass has nothing to do in this frame (accel.update on a still
+    // scene): it is then left out like a pass that is off.
     std::unique_ptr<Pass> (*create)(gpu::Context& gpu, const FrameResources& resources,
                                     const Settings& settings);
     std::vector<SettingDefinition> settings{}; // the pass's own keys besides its on/off key

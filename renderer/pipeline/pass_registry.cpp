@@ -1,3 +1,4 @@
+#include "passes/accel_update/accel_update_pass.hpp"
 #include "passes/ao/ao_pass.hpp"
 #include "passes/gbuffer/gbuffer_pass.hpp"
 #include "passes/gi/gi_pass.hpp"
@@ -7,9 +8,9 @@
 #include "passes/shadows/shadows_pass.hpp"
 #include "passes/sky/sky_pass.hpp"
 #include "passes/taa/taa_pass.hpp"
-#include "passes/transparency/transmission_passes.hpp"
 #include "passes/test_triangle/test_triangle_pass.hpp"
 #include "passes/tonemap/tonemap_pass.hpp"
+#include "passes/transparency/transmission_passes.hpp"
 #include "pipeline/pass.hpp"
 
 #include <iomanip>
@@ -22,6 +23,7 @@ const std::vector<PassRegistration>& passRegistry() {
     static const std::vector<PassRegistration> registry = {
         sky::registration(),           // test frame: background
         test_triangle::registration(), // test frame: one raster triangle
+        accel_update::registration(),  // hybrid: moving instances posed, BVH refitted or rebuilt
         gbuffer::registration(),       // hybrid: visibility buffer, normals, depth, motion
         shadows::registration(),       // hybrid: sun and area-light visibility
         ao::registration(),            // hybrid: ambient occlusion
@@ -76,6 +78,9 @@ Settings defaultSettings(const std::vector<PassRegistration>& registry) {
         {"camera.animate", SettingType::Bool, 0.0, 0.0, 1.0,
          "follow the scene's camera path, frame i at i/30 s (off: the static camera the "
          "references use)"},
+        {"objects.animate", SettingType::Bool, 0.0, 0.0, 1.0,
+         "move the scene's moving instances, frame i at i/30 s (pass accel.update; off: "
+         "everything stands at its time-0 pose, as in the references)"},
         {"seed", SettingType::Int, 1.0, 0.0, 4294967295.0, "seed of every random sequence"},
         choiceSetting("debug.view", debugViewChoices(registry), 0,
                       "what --out writes: the final image, or any render target by name "

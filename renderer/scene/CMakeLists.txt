@@ -4,6 +4,7 @@ find_package(TinyGLTF CONFIG REQUIRED GLOBAL)
 
 add_library(glint_scene STATIC
   scene.cpp
+  motion.cpp
   assembly.cpp
   content_hash.cpp
   json_reader.cpp

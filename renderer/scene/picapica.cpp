@@ -4,9 +4,11 @@
 #include "scene/random.hpp"
 #include "scene/shapes.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 
 namespace glint::scene {
@@ -61,6 +63,7 @@ public:
         addInstance(scene_, addMesh(scene_, makePlane({60.0f, 60.0f}), floor), glm::mat4(1.0f));
         for (int attempt = 0; attempt < maxPlacementAttempts && objects_ < targetObjects; ++attempt)
             tryPlaceGroup();
+        animateNearestObjects();
         scene_.camera.position = {0.0f, 3.5f, 16.0f};
         scene_.camera.target = {0.0f, 0.6f, 0.0f};
         scene_.camera.verticalFovDegrees = 55.0f;
@@ -99,6 +102,8 @@ private:
         float base = 0.0f;
         for (int level = 0; level <= stacked; ++level) {
             const float yaw = random_.uniform(0.0f, glm::pi<float>());
+            if (stacked == 0)
+                loneBoxes_.push_back({scene_.instances.size(), {x, 0.5f * size.y, z}, yaw, size});
             addObject(Shape::Box, placement({x, base + 0.5f * size.y, z}, yaw, size));
             base += size.y;
             const float shrink = random_.uniform(0.55f, 0.85f);
@@ -108,8 +113,10 @@ private:
 
     void trySphere(float x, float z) {
         const float radius = random_.uniform(0.25f, 0.9f);
-        if (claim(x, z, radius))
-            addObject(Shape::Sphere, placement({x, radius, z}, 0.0f, glm::vec3(radius)));
+        if (!claim(x, z, radius))
+            return;
+        floorSpheres_.push_back({scene_.instances.size(), {x, radius, z}, 0.0f, glm::vec3(radius)});
+        addObject(Shape::Sphere, placement({x, radius, z}, 0.0f, glm::vec3(radius)));
     }
 
     void tryCylinder(float x, float z) {
@@ -122,6 +129,41 @@ private:
         if (random_.uniform() < 0.3f) { // a ball resting on the pillar
             const float ball = radius * random_.uniform(0.6f, 1.0f);
             addObject(Shape::Sphere, placement({x, height + ball, z}, 0.0f, glm::vec3(ball)));
+        }
+    }
+
+    // The demo's moving agents: the two floor spheres nearest the centre bounce (up 1.5 m and
+    // down again every 2 s) and the lone box nearest the centre turns once every 4 s, each
+    // within its own footprint, so nothing collides. No random draw: the layout is the same as
+    // without motion, and at time 0 every object is where it stands still.
+    void animateNearestObjects() {
+        const auto nearest = [](std::vector<Placed>& placed, std::size_t count) {
+            std::sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {
+                return std::hypot(a.position.x, a.position.z) <
+                       std::hypot(b.position.x, b.position.z);
+            });
+            placed.resize(std::min(placed.size(), count));
+            return placed;
+        };
+        for (const Placed& sphere : nearest(floorSpheres_, 2)) {
+            InstanceMotion motion{.outer = glm::translate(glm::mat4(1.0f), sphere.position),
+                                  .inner = glm::scale(glm::mat4(1.0f), sphere.size),
+                                  .repeat = true};
+            for (const auto& [time, height] : {std::pair{0.0f, 0.0f}, {1.0f, 1.5f}, {2.0f, 0.0f}})
+                motion.keys.push_back({time, Trs{.translation = {0.0f, height, 0.0f}}});
+            scene_.instances[sphere.instance].motion = std::move(motion);
+        }
+        for (const Placed& box : nearest(loneBoxes_, 1)) {
+            InstanceMotion motion{.outer =
+                                      glm::rotate(glm::translate(glm::mat4(1.0f), box.position),
+                                                  box.yaw, glm::vec3(0.0f, 1.0f, 0.0f)),
+                                  .inner = glm::scale(glm::mat4(1.0f), box.size),
+                                  .repeat = true};
+            for (int quarter = 0; quarter <= 4; ++quarter)
+                motion.keys.push_back(
+                    {float(quarter), Trs{.rotation = glm::angleAxis(quarter * glm::half_pi<float>(),
+                                                                    glm::vec3(0.0f, 1.0f, 0.0f))}});
+            scene_.instances[box.instance].motion = std::move(motion);
         }
     }
 
@@ -166,6 +208,13 @@ private:
     std::vector<std::uint32_t> palette_;
     std::map<std::pair<Shape, std::uint32_t>, std::uint32_t> meshes_; // (shape, material) -> mesh
     std::vector<glm::vec3> footprints_;                               // x, z, radius
+    struct Placed {
+        std::size_t instance;
+        glm::vec3 position; // of the centre
+        float yaw;
+        glm::vec3 size;
+    };
+    std::vector<Placed> floorSpheres_, loneBoxes_; // candidates for motion
     std::size_t objects_ = 0;
 };
 

@@ -4,6 +4,8 @@
 // Materials are layer stacks described as data; how a stack scatters light lives in
 // renderer/shading/ (the material code), not here.
 
+#include "scene/motion.hpp"
+
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <limits>
@@ -25,7 +27,13 @@ struct Mesh {
 
 struct Instance {
     std::uint32_t mesh = 0;
-    glm::mat4 transform{1.0f}; // object to world
+    glm::mat4 transform{1.0f}; // object to world (at time 0 when the instance moves)
+    InstanceMotion motion;     // no keys: static
+
+    bool moves() const { return !motion.keys.empty(); }
+    glm::mat4 transformAt(float time) const {
+        return moves() ? motion.transformAt(time) : transform;
+    }
 };
 
 enum class LayerKind {
@@ -134,6 +142,14 @@ struct Scene {
 
     std::size_t triangleCount() const; // over instances
     Bounds worldBounds() const;
+    bool hasMotion() const; // any instance moves
 };
+
+// The camera at `time` seconds along its path (linear between keyframes, held at the ends).
+Camera cameraAt(Camera camera, float time);
+
+// A still copy of `scene` at `time`: every instance at its pose then, the camera at its place
+// on its path then; no motion left.
+Scene posedAt(const Scene& scene, float time);
 
 } // namespace glint::scene

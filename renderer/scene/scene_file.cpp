@@ -333,11 +333,31 @@ private:
         const glm::mat4 transform = readTransform(object);
         const auto mesh = object.optional("mesh");
         const auto gltf = object.optional("gltf");
+        const auto motionNode = object.optional("motion");
         if (mesh.has_value() == gltf.has_value())
             node.fail("an instance has exactly one of 'mesh' and 'gltf'");
         object.finish();
+        // A moving instance animates its placement's frame; what it places sits inside it.
+        const auto place = [&](std::uint32_t meshIndex, const glm::mat4& inner) {
+            if (!motionNode) {
+                addInstance(scene_, meshIndex, transform * inner);
+                return;
+            }
+            InstanceMotion motion = readMotion(*motionNode);
+            const Material& material = scene_.materials[scene_.meshes[meshIndex].material];
+            const bool rescaled =
+                std::any_of(motion.keys.begin(), motion.keys.end(), [&](const MotionKey& key) {
+                    return key.pose.scale != motion.keys.front().pose.scale;
+                });
+            if (rescaled && glm::any(glm::greaterThan(material.emission, glm::vec3(0.0f))))
+                motionNode->fail("an emissive instance cannot change its scale (the area of its "
+                                 "light is fixed)");
+            motion.outer = transform;
+            motion.inner = inner * motion.inner;
+            scene_.instances.push_back({meshIndex, motion.transformAt(0.0f), std::move(motion)});
+        };
         if (mesh) {
-            addInstance(scene_, static_cast<std::uint32_t>(meshNames_.find(*mesh)), transform);
+            place(static_cast<std::uint32_t>(meshNames_.find(*mesh)), glm::mat4(1.0f));
             return;
         }
         const fs::path file = resolve(*gltf, baseDirectory_);
@@ -353,8 +373,7 @@ private:
                 gltfIncludes_.emplace(key, GltfInclude{std::move(part.instances), meshBase}).first;
         }
         for (const Instance& instance : included->second.instances)
-            addInstance(scene_, instance.mesh + included->second.meshBase,
-                        transform * instance.transform);
+            place(instance.mesh + included->second.meshBase, instance.transform);
     }
 
     // "matrix" (16 numbers, column-major), or translate * rotate * scale.
@@ -366,27 +385,69 @@ private:
         if (matrix) {
             if (translate || rotate || scale)
                 matrix->fail("give either 'matrix' or translate/rotate/scale, not both");
-            const std::vector<float> values = matrix->numbers(16);
-            return glm::make_mat4(values.data());
+            return readMatrix(*matrix);
         }
         glm::mat4 transform(1.0f);
         if (translate)
             transform = glm::translate(transform, translate->vec3());
         if (rotate) {
-            JsonObject fields(*rotate);
-            const JsonNode axisNode = fields.required("axis");
-            const glm::vec3 axis = axisNode.vec3();
-            if (!(glm::length(axis) > 0.0f))
-                axisNode.fail("the rotation axis has zero length");
-            const float degrees = fields.required("degrees").number();
-            fields.finish();
-            transform = glm::rotate(transform, glm::radians(degrees), glm::normalize(axis));
+            const auto [axis, radians] = readRotation(*rotate);
+            transform = glm::rotate(transform, radians, axis);
         }
         if (scale)
-            transform =
-                glm::scale(transform, scale->json().is_array() ? scale->positiveVec3()
-                                                               : glm::vec3(scale->positive()));
+            transform = glm::scale(transform, readScale(*scale));
         return transform;
+    }
+
+    static glm::mat4 readMatrix(const JsonNode& node) {
+        const std::vector<float> values = node.numbers(16);
+        return glm::make_mat4(values.data());
+    }
+
+    // {"axis": [x, y, z], "degrees": d}: the unit axis and the angle in radians.
+    static std::pair<glm::vec3, float> readRotation(const JsonNode& node) {
+        JsonObject fields(node);
+        const JsonNode axisNode = fields.required("axis");
+        const glm::vec3 axis = axisNode.vec3();
+        if (!(glm::length(axis) > 0.0f))
+            axisNode.fail("the rotation axis has zero length");
+        const float degrees = fields.required("degrees").number();
+        fields.finish();
+        return {glm::normalize(axis), glm::radians(degrees)};
+    }
+
+    static glm::vec3 readScale(const JsonNode& node) {
+        return node.json().is_array() ? node.positiveVec3() : glm::vec3(node.positive());
+    }
+
+    // {"keys": [{"time": s, "translate", "rotate", "scale"}, ...], "repeat": bool,
+    //  "object": matrix}: key poses inside the instance's placement, in time order.
+    static InstanceMotion readMotion(const JsonNode& node) {
+        JsonObject object(node);
+        InstanceMotion motion;
+        for (const JsonNode& keyNode : object.required("keys").elements(1)) {
+            JsonObject fields(keyNode);
+            MotionKey key;
+            const JsonNode time = fields.required("time");
+            key.time = time.number(0.0f, noLimit);
+            if (!motion.keys.empty() && key.time < motion.keys.back().time)
+                time.fail("key times must not decrease");
+            if (const auto translate = fields.optional("translate"))
+                key.pose.translation = translate->vec3();
+            if (const auto rotate = fields.optional("rotate")) {
+                const auto [axis, radians] = readRotation(*rotate);
+                key.pose.rotation = glm::angleAxis(radians, axis);
+            }
+            if (const auto scale = fields.optional("scale"))
+                key.pose.scale = readScale(*scale);
+            fields.finish();
+            motion.keys.push_back(key);
+        }
+        motion.repeat = object.boolean("repeat", false);
+        if (const auto inner = object.optional("object"))
+            motion.inner = readMatrix(*inner);
+        object.finish();
+        return motion;
     }
 
     static Environment readEnvironment(const JsonNode& node) {

@@ -151,6 +151,26 @@ Json environmentJson(const Environment& environment) {
             {"ground", vec(environment.ground)}};
 }
 
+Json matrixJson(const glm::mat4& matrix) {
+    Json values = Json::array();
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row)
+            values.push_back(matrix[column][row]);
+    return values;
+}
+
+Json motionJson(const InstanceMotion& motion) {
+    Json keys = Json::array();
+    for (const MotionKey& key : motion.keys)
+        keys.push_back({{"time", key.time},
+                        {"translate", vec(key.pose.translation)},
+                        {"rotate",
+                         {{"axis", vec(glm::axis(key.pose.rotation))},
+                          {"degrees", glm::degrees(glm::angle(key.pose.rotation))}}},
+                        {"scale", vec(key.pose.scale)}});
+    return {{"keys", keys}, {"repeat", motion.repeat}, {"object", matrixJson(motion.inner)}};
+}
+
 } // namespace
 
 std::string formatSceneFile(const Scene& scene) {
@@ -173,11 +193,14 @@ std::string formatSceneFile(const Scene& scene) {
     document["meshes"] = meshes;
     Json instances = Json::array();
     for (const Instance& instance : scene.instances) {
-        Json matrix = Json::array();
-        for (int column = 0; column < 4; ++column)
-            for (int row = 0; row < 4; ++row)
-                matrix.push_back(instance.transform[column][row]);
-        instances.push_back({{"mesh", meshNames[instance.mesh]}, {"matrix", matrix}});
+        if (!instance.moves()) {
+            instances.push_back(
+                {{"mesh", meshNames[instance.mesh]}, {"matrix", matrixJson(instance.transform)}});
+            continue;
+        }
+        instances.push_back({{"mesh", meshNames[instance.mesh]},
+                             {"matrix", matrixJson(instance.motion.outer)},
+                             {"motion", motionJson(instance.motion)}});
     }
     document["instances"] = instances;
     document["camera"] = cameraJson(scene.camera);

@@ -44,7 +44,7 @@ void addTriangles(const scene::Scene& scene, const accel::WorldTriangles& world,
             }
             data.triangles.push_back({position[0], position[1], position[2], normal[0], normal[1],
                                       normal[2], tangent[0], tangent[1], tangent[2],
-                                      glm::vec4(float(mesh.material), -1.0f, 0.0f, 0.0f)});
+                                      glm::vec4(float(mesh.material), -1.0f, float(i), 0.0f)});
         }
     }
 }

@@ -19,7 +19,7 @@ struct TriangleData {
     vec4 tangent0;  // xyz world tangent of corner 0; w: bitangent sign, 0 without tangents
     vec4 tangent1;
     vec4 tangent2;
-    vec4 info;      // x: material index, y: emissive-triangle index or -1
+    vec4 info;      // x: material index, y: emissive-triangle index or -1, z: instance index
 };
 
 struct MaterialTextures {

@@ -31,7 +31,10 @@ void main() {
     }
     Surface s = gbufferSurface(visibility, pixel);
     float depth = projectToNdc(frame.camera, s.position).z;
-    vec3 previous = projectToNdc(frame.previousCamera, s.position);
+    // Where this point of its instance was a frame ago: camera and object motion.
+    uint instance = uint(sceneTriangles[visibility.x - 1u].info.z);
+    vec3 previousPosition = (sceneToPreviousFrame[instance] * vec4(s.position, 1.0)).xyz;
+    vec3 previous = projectToNdc(frame.previousCamera, previousPosition);
     imageStore(normalDepth, pixel, vec4(s.normal, depth));
     imageStore(geometry, pixel, vec4(s.geometricNormal, 1.0));
     imageStore(motion, pixel, vec4(ndcToPixel(previous.xy, size) - current, previous.z, 0.0));

@@ -13,9 +13,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 // Per pixel, kStride vec4: mean (w: n), M2, then the running mean of each path component
 // (direct, reflections, gi, transmission).
-layout(binding = 12, std430) buffer Accumulation { vec4 accumulation[]; };
+layout(binding = 13, std430) buffer Accumulation { vec4 accumulation[]; };
 const uint kStride = 6u;
-layout(binding = 13, rgba32f) uniform writeonly image2D hdrColor;
+layout(binding = 14, rgba32f) uniform writeonly image2D hdrColor;
 
 layout(push_constant) uniform Parameters {
     vec4 position;
