@@ -283,6 +283,23 @@ INSTANTIATE_TEST_SUITE_P(EveryScene, TraceTest,
                              return name.substr(0, name.find('.'));
                          });
 
+TEST(Cli, TraceTestRefitsTheTreeToAPoseAndAgreesWithEmbreeThere) {
+    // showcase.json's ball and glTF box move: the tree built at rest is refitted to their pose
+    // at 1.3 s, Embree builds that pose afresh.
+    const Result r =
+        runGlint("trace-test --scene " GLINT_SOURCE_DIR
+                 "/scenes/showcase.json --rays 20000 --repetitions 1 --time 1.3 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_GE(json["agree_fraction"].get<double>(), 0.9999);
+    EXPECT_GE(json["any_hit"]["agree_fraction"].get<double>(), 0.9999);
+    EXPECT_EQ(json["refit"]["time"].get<double>(), 1.3f);
+    EXPECT_GT(json["refit"]["refitted_nodes"].get<int>(), 0);
+    EXPECT_GT(json["refit"]["moving_references"].get<int>(), 0);
+    EXPECT_GT(json["refit"]["refit_gpu_ms"].get<double>(), 0.0);
+    EXPECT_GT(json["refit"]["rebuild_ms"].get<double>(), 0.0);
+}
+
 TEST(Cli, MalformedScenesAndUnknownNamesExitTwoNamingTheProblem) {
     const fs::path dir = scratchDirectory();
     std::ofstream(dir / "bad.json") << R"({"camera": {"fov_degrees": "wide"}})";
@@ -322,6 +339,36 @@ TEST(Cli, ReferenceWritesMeanVarianceAndProvenance) {
     for (const char* attribute :
          {"glint:sceneHash", "glint:referenceVersion", "glint:spp", "glint:seed"})
         EXPECT_TRUE(image.attributes.count(attribute)) << attribute;
+}
+
+TEST(Cli, ReferenceAtATimeRendersThatPoseUnderItsOwnHash) {
+    const fs::path dir = scratchDirectory();
+    const std::string scene = GLINT_SOURCE_DIR "/scenes/showcase.json";
+    const auto render = [&](const std::string& time, const std::string& name) {
+        const Result r =
+            runGlint("reference --scene " + scene + " --width 32 --height 18 --spp 4 " + time +
+                     " --out " + (dir / name).string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return glint::image::readImage(dir / name);
+    };
+    const auto still = render("", "still.exr");
+    const auto start = render("--time 0", "start.exr");
+    const auto later = render("--time 1.5", "later.exr");
+    const auto hash = [](const glint::image::Image& image) {
+        return std::get<std::string>(image.attributes.at("glint:sceneHash"));
+    };
+    // At 1.5 s the camera is along its path and the ball up: another image, another hash.
+    EXPECT_NE(hash(later), hash(start));
+    EXPECT_NE(later.pixels, start.pixels);
+    // A posed scene is still, with no camera path left: even at time 0 it is another scene than
+    // the one whose still references the sweeps score.
+    EXPECT_NE(hash(start), hash(still));
+    const Result stored =
+        runGlint("reference --scene " + scene + " --width 8 --height 8 --spp 1 --time 1 --store " +
+                 (dir / "store").string());
+    EXPECT_EQ(stored.exitCode, 2);
+    EXPECT_NE(stored.err.find("--time"), std::string::npos) << stored.err;
+    EXPECT_FALSE(fs::exists(dir / "store"));
 }
 
 TEST(Cli, PathTraceRenderCarriesSampleStatisticsAndComparesWithTheReference) {

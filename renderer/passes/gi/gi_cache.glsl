@@ -15,7 +15,8 @@ layout(push_constant) uniform Parameters {
     vec4 tuning;      // x: blend weight of the new update, y: surface bias (spacings),
                       // z: largest distance the visibility keeps, w: distance sharpness
     uvec4 sizes;      // x: rays per probe, y: distance tile size, z: cache valid, w: seed
-    uvec4 tracing;    // x: path vertices followed from a specular or transmitting hit
+    uvec4 tracing;    // x: path vertices followed from a specular or transmitting hit,
+                      // y: change threshold (float bits)
 } parameters;
 
 layout(binding = GLINT_GI_CACHE_BINDING + 0, rgba32f) uniform image2D probeIrradiance;

@@ -69,6 +69,7 @@ public:
         , probeCount_(std::uint32_t(grid_.counts.x * grid_.counts.y * grid_.counts.z))
         , raysPerProbe_(std::uint32_t(settings.getInt("gi.rays_per_probe")))
         , hysteresis_(settings.getFloat("gi.hysteresis"))
+        , changeThreshold_(settings.getFloat("gi.change_threshold"))
         , bias_(settings.getFloat("gi.bias"))
         , depth_(std::uint32_t(settings.getInt("gi.depth")))
         // Lambertian hits have no lobe to follow (gi_trace.comp writes none).
@@ -151,7 +152,7 @@ private:
                 glm::vec4(weight, bias_, range, kDistanceSharpness),
                 glm::uvec4(raysPerProbe_, std::uint32_t(kDistanceTile), updates_ > 0 ? 1u : 0u,
                            updates_),
-                glm::uvec4(depth_, 0u, 0u, 0u)};
+                glm::uvec4(depth_, glm::floatBitsToUint(changeThreshold_), 0u, 0u)};
     }
 
     void trace(PassContext& context) {
@@ -167,7 +168,7 @@ private:
     // Folds the traced rays into the irradiance and the distances: the update is complete.
     void fold(PassContext& context) {
         const CacheParameters constants = parameters();
-        projectIrradiance_.dispatch(context, constants, {shading::kShCoefficients, probeCount_},
+        projectIrradiance_.dispatch(context, constants, {8, (probeCount_ + 7) / 8},
                                     {irradiance_.get(), distance_.get(), rays_.get()});
         projectDistance_.dispatch(context, constants, atlasExtent(),
                                   {irradiance_.get(), distance_.get(), rays_.get()});
@@ -178,7 +179,7 @@ private:
     shading::ProbeGrid grid_;
     std::uint32_t probeCount_;
     std::uint32_t raysPerProbe_;
-    float hysteresis_;
+    float hysteresis_, changeThreshold_;
     float bias_;
     std::uint32_t depth_;
     bool follows_;
@@ -210,6 +211,10 @@ PassRegistration registration() {
          {"gi.hysteresis", SettingType::Float, 0.85, 0.0, 0.99,
           "share of the cache kept per update (the rest is the new rays; a running mean "
           "while fewer updates than 1 / (1 - hysteresis) have run)"},
+         {"gi.change_threshold", SettingType::Float, 0.25, 0.05, 1.0,
+          "relative change of a probe's irradiance in one update above which the update's "
+          "weight rises, to 1/2 at twice the threshold (the cache follows moving objects and "
+          "lights faster; 1: never)"},
          {"gi.bias", SettingType::Float, 0.25, 0.0, 1.0,
           "offset of the shaded point off its surface, mostly towards the viewer, in probe "
           "spacings (keeps a surface from hiding itself from its probes)"},

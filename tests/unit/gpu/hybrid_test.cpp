@@ -230,14 +230,9 @@ TEST_F(GpuTest, ScreenSpaceAoIsOneInTheOpenAndLowerInACorner) {
 TEST_F(GpuTest, TaaReducesEdgeAliasingAgainstASupersampledRender) {
     const scene::Scene scene = scene::loadScene("picapica");
     // Deterministic lighting (sun only, unshadowed): what differs is how edges are sampled.
-    const std::vector<std::string> base = {"shadows=0",
-                                           "ao=0",
-                                           "reflections=0",
-                                           "gi=0",
-                                           "transparency=0",
-                                           "translucency=0",
-                                           "lighting.sky_samples=0",
-                                           "lighting.area_samples=0"};
+    const std::vector<std::string> base = {
+        "shadows=0",      "ao=0",           "reflections=0",          "gi=0",
+        "transparency=0", "translucency=0", "lighting.sky_samples=0", "lighting.area_samples=0"};
     auto with = [&](std::string extra) {
         std::vector<std::string> a = base;
         a.push_back(extra);

@@ -3,8 +3,8 @@
 #include "gpu_test_fixture.hpp"
 #include "hybrid_render.hpp"
 #include "image/compare.hpp"
-#include "image/image_io.hpp"
 #include "image/components.hpp"
+#include "image/image_io.hpp"
 #include "scene/loader.hpp"
 
 #include <cstdio>
@@ -39,11 +39,15 @@ TEST_F(GpuTest, TransmissionOnTheGlassSceneMatchesTheReferencesComponent) {
     const scene::Scene scene = scene::loadScene("glass");
     // The committed reference (1024 samples per pixel): its components are nearly noise-free.
     const vk::Extent2D extent(320, 180);
-    const image::Image reference = image::readImage(std::string(GLINT_SOURCE_DIR) +
-                                                    "/baselines/references/glass_320x180.exr");
-    const image::Image on = renderHybrid(gpu(), scene, extent, {}, 10).hdr;
+    const image::Image reference =
+        image::readImage(std::string(GLINT_SOURCE_DIR) + "/baselines/references/glass_320x180.exr");
+    // GI and reflections off on both sides: they do not touch the transmission component and
+    // take a third of the frame.
+    const image::Image on = renderHybrid(gpu(), scene, extent, {"gi=0", "reflections=0"}, 10).hdr;
     const image::Image off =
-        renderHybrid(gpu(), scene, extent, {"transparency=0", "translucency=0"}, 10).hdr;
+        renderHybrid(gpu(), scene, extent,
+                     {"gi=0", "reflections=0", "transparency=0", "translucency=0"}, 10)
+            .hdr;
     const image::Image ours = transmissionOf(on), theirs = transmissionOf(reference);
     for (int c = 0; c < 3; ++c) {
         // Clamped at 1: the sun seen through glass and its caustics are rare, bright paths

@@ -3,6 +3,7 @@
 add_executable(scene_tests
   builtin_scenes_test.cpp
   content_hash_test.cpp
+  motion_test.cpp
   gltf_import_test.cpp
   scene_file_test.cpp
   shapes_test.cpp)
