@@ -65,16 +65,6 @@ private:
     std::vector<std::uint32_t> moving_;
 };
 
-gpu::Buffer uploadEntries(gpu::Context& gpu, const std::vector<glm::uvec2>& entries) {
-    gpu::Buffer buffer(gpu, std::max<std::size_t>(entries.size() * sizeof(glm::uvec2), 16),
-                       vk::BufferUsageFlagBits::eStorageBuffer |
-                           vk::BufferUsageFlagBits::eTransferDst,
-                       gpu::MemoryUse::DeviceLocal);
-    if (!entries.empty())
-        gpu::uploadToBuffer(gpu, buffer, std::as_bytes(std::span(entries)));
-    return buffer;
-}
-
 } // namespace
 
 RefitPlan planRefit(const GpuBvh& bvh, const std::vector<bool>& moves) {
@@ -99,7 +89,7 @@ std::vector<glm::vec4> leafOrderedVertices(const GpuBvh& bvh, const WorldTriangl
 
 BvhRefit::BvhRefit(gpu::Context& gpu, const RefitPlan& plan)
     : levelStarts_(plan.levelStarts)
-    , entries_(uploadEntries(gpu, plan.entries))
+    , entries_(gpu::storageBufferWith(gpu, plan.entries))
     , pipeline_(gpu, accel_bvh_refit_comp,
                 {.bindings = std::vector<vk::DescriptorType>(3, vk::DescriptorType::eStorageBuffer),
                  .pushConstantBytes = 8}) {}

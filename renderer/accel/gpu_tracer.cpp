@@ -21,16 +21,6 @@ struct HitRecord {
 static_assert(sizeof(RayRecord) == 32 && sizeof(HitRecord) == 32, "std430 layouts");
 
 constexpr auto kStorage = vk::BufferUsageFlagBits::eStorageBuffer;
-constexpr auto kUpload =
-    vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst;
-
-template <typename T> gpu::Buffer uploadVector(gpu::Context& gpu, const std::vector<T>& data) {
-    const std::size_t bytes = std::max<std::size_t>(data.size() * sizeof(T), 16);
-    gpu::Buffer buffer(gpu, bytes, kUpload, gpu::MemoryUse::DeviceLocal);
-    if (!data.empty())
-        gpu::uploadToBuffer(gpu, buffer, std::as_bytes(std::span(data)));
-    return buffer;
-}
 
 gpu::PipelineInterface traceInterface(bool anyHit) {
     using T = vk::DescriptorType;
@@ -44,9 +34,9 @@ gpu::PipelineInterface traceInterface(bool anyHit) {
 
 GpuRayTracer::GpuRayTracer(gpu::Context& gpu, const GpuBvh& bvh)
     : gpu_(gpu)
-    , nodes_(uploadVector(gpu, bvh.nodes))
-    , vertices_(uploadVector(gpu, bvh.vertices))
-    , ids_(uploadVector(gpu, bvh.ids))
+    , nodes_(gpu::storageBufferWith(gpu, bvh.nodes))
+    , vertices_(gpu::storageBufferWith(gpu, bvh.vertices))
+    , ids_(gpu::storageBufferWith(gpu, bvh.ids))
     , closest_(gpu, accel_trace_rays_comp, traceInterface(false))
     , any_(gpu, accel_trace_rays_comp, traceInterface(true)) {}
 
@@ -57,7 +47,7 @@ TraceRun GpuRayTracer::trace(std::span<const shading::Ray> rays, TraceMode mode,
     for (std::size_t i = 0; i < rays.size(); ++i)
         rayRecords[i] = {glm::vec4(rays[i].origin, rays[i].tMin),
                          glm::vec4(rays[i].direction, rays[i].tMax)};
-    const gpu::Buffer rayBuffer = uploadVector(gpu_, rayRecords);
+    const gpu::Buffer rayBuffer = gpu::storageBufferWith(gpu_, rayRecords);
     const gpu::Buffer hitBuffer(gpu_, std::max<std::size_t>(rays.size(), 1) * sizeof(HitRecord),
                                 kStorage | vk::BufferUsageFlagBits::eTransferSrc,
                                 gpu::MemoryUse::DeviceLocal);

@@ -5,8 +5,10 @@
 
 #include "gpu/context.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <span>
+#include <vector>
 
 namespace glint::gpu {
 
@@ -90,6 +92,20 @@ void transition(vk::CommandBuffer cmd, std::span<Texture* const> textures, const
 
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits.
 void uploadToBuffer(Context& context, const Buffer& destination, std::span<const std::byte> data);
+
+// A DeviceLocal storage buffer (also a transfer destination) holding `data`, with room for
+// `capacity` elements when that is more, and at least 16 bytes (a buffer may not be empty).
+template <typename T>
+Buffer storageBufferWith(Context& context, const std::vector<T>& data, std::size_t capacity = 0) {
+    const std::size_t bytes =
+        std::max<std::size_t>(std::max(data.size(), capacity) * sizeof(T), 16);
+    Buffer buffer(context, bytes,
+                  vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                  MemoryUse::DeviceLocal);
+    if (!data.empty())
+        uploadToBuffer(context, buffer, std::as_bytes(std::span(data)));
+    return buffer;
+}
 
 // Records writes of `data` into `destination` at `offset` inside the command buffer (no staging
 // buffer to keep alive: the bytes travel with the commands), 64 KiB per command as Vulkan allows.

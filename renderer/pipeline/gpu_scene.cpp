@@ -8,19 +8,6 @@ namespace glint {
 
 namespace {
 
-// `capacity`: elements the buffer must be able to hold later (a rebuilt BVH), at least data's.
-template <typename T>
-gpu::Buffer upload(gpu::Context& gpu, const std::vector<T>& data, std::size_t capacity = 0) {
-    const std::size_t bytes =
-        std::max<std::size_t>(std::max(data.size(), capacity) * sizeof(T), 16);
-    gpu::Buffer buffer(
-        gpu, bytes, vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
-        gpu::MemoryUse::DeviceLocal);
-    if (!data.empty())
-        gpu::uploadToBuffer(gpu, buffer, std::as_bytes(std::span(data)));
-    return buffer;
-}
-
 // Per axis, the 1st and 99th percentile of the triangles' centroids.
 std::pair<glm::vec3, glm::vec3> centralRange(const std::vector<shading::TriangleData>& triangles) {
     if (triangles.empty())
@@ -95,19 +82,19 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
     if (scene.hasMotion())
         moving_ = movingGeometry(scene, data, bvh);
     // Order = binding order in gpu_scene_bindings.glsl (SceneBuffer).
-    buffers_.push_back(upload(gpu, bvh.nodes, shading::kBvhNodeWords * rebuilt));
-    buffers_.push_back(upload(gpu, bvh.vertices, 3 * rebuilt));
-    buffers_.push_back(upload(gpu, bvh.ids, rebuilt));
-    buffers_.push_back(upload(gpu, data.triangles));
-    buffers_.push_back(upload(gpu, data.instanceFirstTriangle));
-    buffers_.push_back(upload(gpu, data.materials));
-    buffers_.push_back(upload(gpu, data.materialTextures));
-    buffers_.push_back(upload(gpu, data.textures));
-    buffers_.push_back(upload(gpu, data.texels));
-    buffers_.push_back(upload(gpu, data.emissive));
-    buffers_.push_back(upload(gpu, std::vector<shading::SceneLights>{data.lights}));
-    buffers_.push_back(
-        upload(gpu, std::vector<glm::mat4>(scene.instances.size(), glm::mat4(1.0f))));
+    buffers_.push_back(gpu::storageBufferWith(gpu, bvh.nodes, shading::kBvhNodeWords * rebuilt));
+    buffers_.push_back(gpu::storageBufferWith(gpu, bvh.vertices, 3 * rebuilt));
+    buffers_.push_back(gpu::storageBufferWith(gpu, bvh.ids, rebuilt));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.triangles));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.instanceFirstTriangle));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.materials));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.materialTextures));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.textures));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.texels));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.emissive));
+    buffers_.push_back(gpu::storageBufferWith(gpu, std::vector<shading::SceneLights>{data.lights}));
+    buffers_.push_back(gpu::storageBufferWith(
+        gpu, std::vector<glm::mat4>(scene.instances.size(), glm::mat4(1.0f))));
 }
 
 void GpuScene::bind(gpu::DescriptorWrites& writes, std::uint32_t first) const {

@@ -16,16 +16,6 @@ struct InstanceMotion {
     glm::mat4 normalFromRest;
 };
 
-template <typename T> gpu::Buffer upload(gpu::Context& gpu, const std::vector<T>& data) {
-    gpu::Buffer buffer(gpu, std::max<std::size_t>(data.size() * sizeof(T), 16),
-                       vk::BufferUsageFlagBits::eStorageBuffer |
-                           vk::BufferUsageFlagBits::eTransferDst,
-                       gpu::MemoryUse::DeviceLocal);
-    if (!data.empty())
-        gpu::uploadToBuffer(gpu, buffer, std::as_bytes(std::span(data)));
-    return buffer;
-}
-
 gpu::PipelineInterface buffersAndCount(std::uint32_t buffers) {
     return {.bindings =
                 std::vector<vk::DescriptorType>(buffers, vk::DescriptorType::eStorageBuffer),
@@ -45,9 +35,9 @@ public:
         , moving_(*scene.moving())
         , transform_(gpu, passes_accel_update_accel_transform_comp, buffersAndCount(4))
         , copyVertices_(gpu, passes_accel_update_accel_vertices_comp, buffersAndCount(5))
-        , rest_(upload(gpu, moving_.rest))
-        , movingTriangles_(upload(gpu, moving_.triangles))
-        , movingReferences_(upload(gpu, moving_.refit.movingReferences))
+        , rest_(gpu::storageBufferWith(gpu, moving_.rest))
+        , movingTriangles_(gpu::storageBufferWith(gpu, moving_.triangles))
+        , movingReferences_(gpu::storageBufferWith(gpu, moving_.refit.movingReferences))
         , motion_(gpu, moving_.instances.size() * sizeof(InstanceMotion),
                   vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
                   gpu::MemoryUse::DeviceLocal) {
