@@ -17,6 +17,7 @@ add_library(glint_scene STATIC
   scene_writer.cpp
   texture_gen.cpp
   gltf_accessor.cpp
+  gltf_animation.cpp
   gltf_convert.cpp
   gltf_image.cpp
   gltf_import.cpp

@@ -2,6 +2,7 @@
 
 #include "scene/assembly.hpp"
 #include "scene/gltf_accessor.hpp"
+#include "scene/gltf_animation.hpp"
 #include "scene/gltf_image.hpp"
 #include "scene/mesh_tools.hpp"
 
@@ -58,6 +59,7 @@ public:
         const int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
         const tinygltf::Scene& root =
             element(model_.scenes, sceneIndex, "scenes", "scene", errors_);
+        animations_ = readNodeAnimations(model_, errors_);
         addNodeTrees(root, indexed("scenes", static_cast<std::size_t>(sceneIndex)));
         if (scene_.instances.empty())
             errors_.fail(indexed("scenes", static_cast<std::size_t>(sceneIndex)),
@@ -109,13 +111,14 @@ private:
         std::vector<Visit> visits(model_.nodes.size(), Visit::Unseen);
         struct Step {
             int node;
-            glm::mat4 parent;
+            glm::mat4 parent; // at time 0
             bool leaving;
+            std::optional<InstanceMotion> motion; // of the animated ancestor, if any
         };
         std::vector<Step> stack;
         for (std::size_t i = 0; i < root.nodes.size(); ++i) {
             element(model_.nodes, root.nodes[i], "nodes", path + ".nodes", errors_);
-            stack.push_back({root.nodes[i], glm::mat4(1.0f), false});
+            stack.push_back({root.nodes[i], glm::mat4(1.0f), false, std::nullopt});
         }
         while (!stack.empty()) {
             const Step step = stack.back();
@@ -133,18 +136,30 @@ private:
                                        "or is listed twice)");
             visits[index] = Visit::Entered;
             const tinygltf::Node& node = model_.nodes[index];
-            const glm::mat4 world = step.parent * localTransform(node, nodePath);
+            // An animated node's keys replace its local transform; the nodes below it ride on
+            // its motion (one animated node per branch: the motion model has one keyed frame).
+            std::optional<InstanceMotion> motion = step.motion;
+            if (const auto keys = animations_.find(step.node); keys != animations_.end()) {
+                if (motion)
+                    errors_.fail(nodePath, "the node is animated below an animated node (nested "
+                                           "animation is not supported)");
+                motion = InstanceMotion{.outer = step.parent, .keys = keys->second};
+            } else if (motion) {
+                motion->inner = motion->inner * localTransform(node, nodePath);
+            }
+            const glm::mat4 world =
+                motion ? motion->transformAt(0.0f) : step.parent * localTransform(node, nodePath);
             if (!isFinite(world))
                 errors_.fail(nodePath, "the world transform is not finite");
             if (node.mesh != -1)
                 for (std::uint32_t mesh : meshesOf(node.mesh, nodePath + ".mesh"))
-                    addInstance(scene_, mesh, world);
+                    scene_.instances.push_back({mesh, world, motion.value_or(InstanceMotion{})});
             if (node.camera != -1 && (!cameraNode_ || cameraNode_->index > index))
                 cameraNode_ = CameraNode{index, world};
-            stack.push_back({step.node, world, true});
+            stack.push_back({step.node, world, true, std::nullopt});
             for (int child : node.children) {
                 element(model_.nodes, child, "nodes", nodePath + ".children", errors_);
-                stack.push_back({child, world, false});
+                stack.push_back({child, world, false, motion});
             }
         }
     }
@@ -423,7 +438,8 @@ private:
     GltfErrors errors_;
     bool readCamera_;
     Scene scene_;
-    std::optional<CameraNode> cameraNode_; // the first node in node order with a camera
+    std::optional<CameraNode> cameraNode_;             // the first node in node order with a camera
+    std::map<int, std::vector<MotionKey>> animations_; // per animated node
     std::map<int, std::vector<std::uint32_t>> meshes_;
     std::map<int, std::uint32_t> materials_;
     std::map<std::pair<int, bool>, int> textures_;

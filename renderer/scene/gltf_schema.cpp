@@ -111,6 +111,18 @@ constexpr Rule samplerRules[] = {
     scalar("magFilter", JsonShape::Index), scalar("minFilter", JsonShape::Index),
     scalar("wrapS", JsonShape::Index), scalar("wrapT", JsonShape::Index)};
 constexpr Rule sceneRules[] = {scalar("nodes", JsonShape::Indices)};
+constexpr Rule animationTargetRules[] = {scalar("node", JsonShape::Index),
+                                         scalar("path", JsonShape::String, true)};
+constexpr Rule animationChannelRules[] = {
+    scalar("sampler", JsonShape::Index, true),
+    nested("target", JsonShape::Object, animationTargetRules, true)};
+constexpr Rule animationSamplerRules[] = {scalar("input", JsonShape::Index, true),
+                                          scalar("output", JsonShape::Index, true),
+                                          scalar("interpolation", JsonShape::String)};
+constexpr Rule animationRules[] = {
+    scalar("name", JsonShape::String),
+    nested("channels", JsonShape::Objects, animationChannelRules, true),
+    nested("samplers", JsonShape::Objects, animationSamplerRules, true)};
 constexpr Rule assetRules[] = {
     scalar("version", JsonShape::String, true), scalar("minVersion", JsonShape::String),
     scalar("generator", JsonShape::String), scalar("copyright", JsonShape::String)};
@@ -128,7 +140,7 @@ constexpr Rule rootRules[] = {nested("asset", JsonShape::Object, assetRules, tru
                               nested("samplers", JsonShape::Objects, samplerRules),
                               nested("cameras", JsonShape::Objects, commonRules),
                               nested("skins", JsonShape::Objects, commonRules),
-                              nested("animations", JsonShape::Objects, commonRules),
+                              nested("animations", JsonShape::Objects, animationRules),
                               scalar("extensionsUsed", JsonShape::Strings),
                               scalar("extensionsRequired", JsonShape::Strings)};
 

@@ -337,8 +337,19 @@ private:
         if (mesh.has_value() == gltf.has_value())
             node.fail("an instance has exactly one of 'mesh' and 'gltf'");
         object.finish();
-        // A moving instance animates its placement's frame; what it places sits inside it.
-        const auto place = [&](std::uint32_t meshIndex, const glm::mat4& inner) {
+        // A moving instance animates its placement's frame; what it places sits inside it. A
+        // glTF file's own animation moves its nodes inside the placement.
+        const auto place = [&](std::uint32_t meshIndex, const glm::mat4& inner,
+                               const InstanceMotion& included = {}) {
+            if (!included.keys.empty()) {
+                if (motionNode)
+                    motionNode->fail("the glTF file animates its nodes itself (nested motion is "
+                                     "not supported)");
+                InstanceMotion motion = included;
+                motion.outer = transform * motion.outer;
+                scene_.instances.push_back({meshIndex, motion.transformAt(0.0f), motion});
+                return;
+            }
             if (!motionNode) {
                 addInstance(scene_, meshIndex, transform * inner);
                 return;
@@ -373,7 +384,7 @@ private:
                 gltfIncludes_.emplace(key, GltfInclude{std::move(part.instances), meshBase}).first;
         }
         for (const Instance& instance : included->second.instances)
-            place(instance.mesh + included->second.meshBase, instance.transform);
+            place(instance.mesh + included->second.meshBase, instance.transform, instance.motion);
     }
 
     // "matrix" (16 numbers, column-major), or translate * rotate * scale.

@@ -1,5 +1,6 @@
 #include "scene/gltf_import.hpp"
 #include "scene/loader.hpp"
+#include "scene/scene_file.hpp"
 #include "scene_checks.hpp"
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <unistd.h>
 
 namespace glint::scene {
 namespace {
@@ -15,6 +17,7 @@ namespace {
 using nlohmann::json;
 using testing::assimpModels;
 using testing::expectInputError;
+using testing::expectNear;
 using testing::expectValidScene;
 
 struct BrokenFile {
@@ -334,6 +337,120 @@ TEST(GltfImport, TruncatedBinaryContainersAreNamed) {
     const std::vector<std::uint8_t> half(bytes.begin(), bytes.begin() + bytes.size() / 2);
     expectInputError([&half] { importGltf(half, "half.glb"); },
                      {"half.glb: binary glTF: the header gives a length of"});
+}
+
+} // namespace
+} // namespace glint::scene
+
+namespace glint::scene {
+namespace {
+
+// The strip of stripDocument on node 0, with node 1 above it (translated by (0, 10, 0)), and one
+// animation channel on `animatedNode`: `path` keyed at `times` with `values` (floats).
+json animatedStrip(int animatedNode, const std::string& path, const std::string& interpolation,
+                   const std::vector<float>& times, const std::vector<float>& values) {
+    json document = stripDocument();
+    const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+    std::vector<float> floats(std::begin(positions), std::end(positions));
+    floats.insert(floats.end(), times.begin(), times.end());
+    floats.insert(floats.end(), values.begin(), values.end());
+    std::vector<std::uint8_t> bytes(floats.size() * 4);
+    std::memcpy(bytes.data(), floats.data(), bytes.size());
+    document["buffers"][0] = {{"byteLength", bytes.size()},
+                              {"uri", "data:application/octet-stream;base64," + base64(bytes)}};
+    const std::size_t timesBytes = times.size() * 4, valuesBytes = values.size() * 4;
+    document["bufferViews"] = {
+        {{"buffer", 0}, {"byteLength", 48}},
+        {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", timesBytes}},
+        {{"buffer", 0}, {"byteOffset", 48 + timesBytes}, {"byteLength", valuesBytes}}};
+    const int width = path == "rotation" ? 4 : 3;
+    document["accessors"].push_back(
+        {{"bufferView", 1}, {"componentType", 5126}, {"count", times.size()}, {"type", "SCALAR"}});
+    document["accessors"].push_back({{"bufferView", 2},
+                                     {"componentType", 5126},
+                                     {"count", values.size() / width},
+                                     {"type", width == 4 ? "VEC4" : "VEC3"}});
+    document["nodes"].push_back({{"children", {0}}, {"translation", {0, 10, 0}}});
+    document["scenes"][0]["nodes"] = {1};
+    document["animations"] = {
+        {{"channels", {{{"sampler", 0}, {"target", {{"node", animatedNode}, {"path", path}}}}}},
+         {"samplers", {{{"input", 1}, {"output", 2}, {"interpolation", interpolation}}}}}};
+    return document;
+}
+
+glm::vec3 cornerAt(const Scene& scene, float time, glm::vec3 corner = glm::vec3(0.0f)) {
+    return glm::vec3(scene.instances.at(0).transformAt(time) * glm::vec4(corner, 1.0f));
+}
+
+TEST(GltfAnimation, LinearTranslationMovesTheNodeInsideItsParent) {
+    // Node 0 keeps its scale 2; its translation goes from 0 to (4, 0, 0) over 2 s.
+    const Scene scene =
+        importDocument(animatedStrip(0, "translation", "LINEAR", {0, 2}, {0, 0, 0, 4, 0, 0}));
+    ASSERT_TRUE(scene.instances.at(0).moves());
+    expectNear(cornerAt(scene, 0.0f), {0, 10, 0});
+    expectNear(cornerAt(scene, 1.0f), {2, 10, 0});
+    expectNear(cornerAt(scene, 1.0f, {1, 0, 0}), {4, 10, 0}); // scaled by 2
+    expectNear(cornerAt(scene, 5.0f), {4, 10, 0});
+    EXPECT_EQ(scene.instances[0].transform, scene.instances[0].transformAt(0.0f));
+}
+
+TEST(GltfAnimation, StepRotationJumpsAtItsKeys) {
+    const float s = std::sqrt(0.5f); // 90 degrees about +z at 1 s
+    const Scene scene =
+        importDocument(animatedStrip(0, "rotation", "STEP", {0, 1}, {0, 0, 0, 1, 0, 0, s, s}));
+    // Node 0: translation (5, 0, 0) kept, scale 2; corner (1, 0, 0) -> (2, 0, 0) or (0, 2, 0).
+    expectNear(cornerAt(scene, 0.99f, {1, 0, 0}), {7, 10, 0});
+    expectNear(cornerAt(scene, 1.01f, {1, 0, 0}), {5, 12, 0});
+}
+
+TEST(GltfAnimation, CubicSplinesAreExactAtFrameTimes) {
+    // Zero tangents: the Hermite spline from 0 to 3 over 1 s is 3 (3 s^2 - 2 s^3).
+    const Scene scene =
+        importDocument(animatedStrip(1, "translation", "CUBICSPLINE", {0, 1},
+                                     {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 0}));
+    for (const int frame : {5, 10, 20}) {
+        const float s = float(frame) / 30.0f;
+        // Node 1 is animated (its translation replaced); node 0 rides on it at (5, 0, 0).
+        expectNear(cornerAt(scene, s), {5.0f + 3.0f * (3 * s * s - 2 * s * s * s), 0, 0});
+    }
+}
+
+TEST(GltfAnimation, AnIncludedFileMovesInsideItsPlacement) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                       ("glint-animated-" + std::to_string(::getpid()) + ".gltf");
+    std::ofstream(file)
+        << animatedStrip(0, "translation", "LINEAR", {0, 2}, {0, 0, 0, 4, 0, 0}).dump();
+    const json document = {{"instances", {{{"gltf", file.string()}, {"translate", {0, 0, -3}}}}}};
+    const Scene scene = parseSceneFile(document.dump(), "placed.json");
+    expectNear(cornerAt(scene, 1.0f), {2, 10, -3});
+    json twice = document;
+    twice["instances"][0]["motion"] = {{"keys", {{{"time", 0}}}}};
+    expectInputError([&twice] { parseSceneFile(twice.dump(), "placed.json"); },
+                     {"placed.json: instances[0].motion: ", "nested motion is not supported"});
+    std::filesystem::remove(file);
+}
+
+TEST(GltfAnimation, UnsupportedOrBrokenAnimationsAreNamed) {
+    expectInputError(
+        [] {
+            importDocument(animatedStrip(0, "translation", "LINEAR", {1, 0}, {0, 0, 0, 1, 1, 1}));
+        },
+        {"memory.gltf: animations[0].samplers[0].input: ", "increasing"});
+    expectInputError(
+        [] {
+            importDocument(animatedStrip(0, "translation", "SMOOTH", {0, 1}, {0, 0, 0, 1, 1, 1}));
+        },
+        {"animations[0].samplers[0].interpolation", "unknown interpolation 'SMOOTH'"});
+    expectInputError(
+        [] {
+            importDocument(animatedStrip(0, "translation", "LINEAR", {0, 1}, {0, 0, 0}));
+        },
+        {"animations[0].samplers[0].output", "value(s) per key time"});
+    json nested = animatedStrip(0, "translation", "LINEAR", {0, 1}, {0, 0, 0, 1, 1, 1});
+    nested["animations"][0]["channels"].push_back(
+        {{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}});
+    expectInputError([&nested] { importDocument(nested); },
+                     {"memory.gltf: nodes[0]: ", "nested animation is not supported"});
 }
 
 } // namespace

@@ -15,15 +15,10 @@ namespace glint::scene {
 namespace {
 
 using testing::expectInputError;
+using testing::expectNear;
 
 glm::vec3 moved(const glm::mat4& transform, const glm::vec3& p) {
     return glm::vec3(transform * glm::vec4(p, 1.0f));
-}
-
-void expectNear(const glm::vec3& actual, const glm::vec3& expected, float tolerance = 1e-5f) {
-    EXPECT_NEAR(actual.x, expected.x, tolerance);
-    EXPECT_NEAR(actual.y, expected.y, tolerance);
-    EXPECT_NEAR(actual.z, expected.z, tolerance);
 }
 
 MotionKey translationKey(float time, glm::vec3 translation) {

@@ -17,6 +17,13 @@ namespace glint::scene::testing {
 inline const std::filesystem::path assimpModels = "/usr/share/assimp/models";
 inline const std::filesystem::path sceneDirectory = GLINT_SCENES_DIR;
 
+inline void expectNear(const glm::vec3& actual, const glm::vec3& expected,
+                       float tolerance = 1e-5f) {
+    EXPECT_NEAR(actual.x, expected.x, tolerance);
+    EXPECT_NEAR(actual.y, expected.y, tolerance);
+    EXPECT_NEAR(actual.z, expected.z, tolerance);
+}
+
 // Invariants the renderer relies on: valid references, unit normals, tangents where a normal map
 // is used, stacks that end in exactly one base layer, texel counts that match the size.
 inline void expectValidScene(const Scene& scene) {
