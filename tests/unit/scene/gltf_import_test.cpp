@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <unistd.h>
@@ -451,6 +452,50 @@ TEST(GltfAnimation, UnsupportedOrBrokenAnimationsAreNamed) {
         {{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}});
     expectInputError([&nested] { importDocument(nested); },
                      {"memory.gltf: nodes[0]: ", "nested animation is not supported"});
+}
+
+} // namespace
+} // namespace glint::scene
+
+namespace glint::scene {
+namespace {
+
+// scenes/README.md's table of assimp-testmodels: every packaged glTF file, whether it loads, and
+// for an error the problem its message names.
+TEST(GltfImport, TheAssimpTableIsTrue) {
+    std::ifstream readme(testing::sceneDirectory / "README.md");
+    std::map<std::string, std::string> expected; // file -> "" (loads) or the problem
+    std::string line;
+    while (std::getline(readme, line)) {
+        if (line.rfind("| `glTF", 0) != 0)
+            continue;
+        std::vector<std::string> cells;
+        std::size_t start = 1;
+        for (std::size_t bar; (bar = line.find(" |", start)) != std::string::npos; start = bar + 2)
+            cells.push_back(line.substr(start + 1, bar - start - 1));
+        ASSERT_EQ(cells.size(), 3u) << line;
+        const auto unquoted = [](std::string cell) {
+            return cell.size() >= 2 && cell.front() == '`' ? cell.substr(1, cell.size() - 2) : cell;
+        };
+        ASSERT_TRUE(cells[1] == "loads" || cells[1] == "error") << line;
+        expected[unquoted(cells[0])] = cells[1] == "loads" ? "" : unquoted(cells[2]);
+    }
+    std::size_t files = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(assimpModels)) {
+        const std::string extension = entry.path().extension().string();
+        if (extension != ".gltf" && extension != ".glb")
+            continue;
+        ++files;
+        const std::string name = std::filesystem::relative(entry.path(), assimpModels).string();
+        const auto row = expected.find(name);
+        ASSERT_NE(row, expected.end()) << name << " is missing from the table";
+        if (row->second.empty()) {
+            EXPECT_NO_THROW(expectValidScene(loadScene(entry.path().string()))) << name;
+        } else {
+            expectInputError([&entry] { loadScene(entry.path().string()); }, {row->second});
+        }
+    }
+    EXPECT_EQ(files, expected.size()) << "the table lists files the package does not have";
 }
 
 } // namespace
