@@ -91,7 +91,7 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
     buffers_.push_back(gpu::storageBufferWith(gpu, data.materialTextures));
     buffers_.push_back(gpu::storageBufferWith(gpu, data.textures));
     buffers_.push_back(gpu::storageBufferWith(gpu, data.texels));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.emissive));
+    buffers_.push_back(gpu::storageBufferWith(gpu, data.localLights));
     buffers_.push_back(gpu::storageBufferWith(gpu, std::vector<shading::SceneLights>{data.lights}));
     buffers_.push_back(gpu::storageBufferWith(
         gpu, std::vector<glm::mat4>(scene.instances.size(), glm::mat4(1.0f))));

@@ -36,7 +36,7 @@ enum class SceneBuffer : std::uint32_t {
     MaterialTextures,
     Textures,
     Texels,
-    Emissive,
+    LocalLights,
     Lights,
     InstanceMotion, // per instance: mat4 from this frame's world position to the previous one's
 };

@@ -17,7 +17,7 @@ layout(binding = GLINT_SCENE_BINDING + 5, std430) readonly buffer SceneMaterials
 layout(binding = GLINT_SCENE_BINDING + 6, std430) readonly buffer SceneMaterialTextures { MaterialTextures sceneMaterialTextures[]; };
 layout(binding = GLINT_SCENE_BINDING + 7, std430) readonly buffer SceneTextures { TextureInfo sceneTextures[]; };
 layout(binding = GLINT_SCENE_BINDING + 8, std430) readonly buffer SceneTexels { vec4 sceneTexels[]; };
-layout(binding = GLINT_SCENE_BINDING + 9, std430) readonly buffer SceneEmissive { EmissiveTriangle sceneEmissive[]; };
+layout(binding = GLINT_SCENE_BINDING + 9, std430) readonly buffer SceneLocalLights { LocalLight sceneLocalLights[]; };
 layout(binding = GLINT_SCENE_BINDING + 10, std430) readonly buffer SceneLightData { SceneLights sceneLights; };
 // 64-bit counts as (low, high) words: rays traced, then BVH inner nodes visited.
 // Per instance: from this frame's world space to where the same point of the instance was in the
@@ -67,6 +67,6 @@ bool countedTraceAny(Ray ray) {
 #define GLINT_TEXTURE_INFO(i) sceneTextures[i]
 #define GLINT_TEXEL(i) sceneTexels[i]
 #define GLINT_LIGHTS() sceneLights
-#define GLINT_EMISSIVE(i) sceneEmissive[i]
+#define GLINT_LOCAL_LIGHT(i) sceneLocalLights[i]
 
 #endif

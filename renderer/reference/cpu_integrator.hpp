@@ -22,7 +22,7 @@ struct CpuSceneView {
 #define GLINT_TEXTURE_INFO(i) scene.data->textures[i]
 #define GLINT_TEXEL(i) scene.data->texels[i]
 #define GLINT_LIGHTS() scene.data->lights
-#define GLINT_EMISSIVE(i) scene.data->emissive[i]
+#define GLINT_LOCAL_LIGHT(i) scene.data->localLights[i]
 #include "shading/path_tracer.glsl"
 #undef GLINT_SCENE_PARAMS
 #undef GLINT_SCENE_ARGS
@@ -35,7 +35,7 @@ struct CpuSceneView {
 #undef GLINT_TEXTURE_INFO
 #undef GLINT_TEXEL
 #undef GLINT_LIGHTS
-#undef GLINT_EMISSIVE
+#undef GLINT_LOCAL_LIGHT
 
 namespace glint::reference {
 inline shading::CpuSceneView viewOf(const RenderScene& scene) {

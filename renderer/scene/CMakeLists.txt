@@ -20,6 +20,8 @@ add_library(glint_scene STATIC
   gltf_animation.cpp
   gltf_convert.cpp
   gltf_image.cpp
+  gltf_lights.cpp
+  gltf_uv_mapping.cpp
   gltf_import.cpp
   gltf_schema.cpp
   gltf1_upgrade.cpp

@@ -92,6 +92,18 @@ std::uint64_t contentHash(const Scene& scene) {
         hasher.add(scene.sun->angularRadiusDegrees);
         add(hasher, scene.sun->irradiance);
     }
+    // Only a scene with punctual lights hashes them, so the hashes of all others (and the
+    // references stored under them) stay as they were.
+    if (!scene.lights.empty()) {
+        hasher.add(std::uint64_t{scene.lights.size()});
+        for (const PunctualLight& light : scene.lights) {
+            hasher.add(static_cast<std::uint32_t>(light.kind));
+            add(hasher, light.position);
+            add(hasher, light.direction);
+            add(hasher, light.intensity);
+            hasher.add(light.range).add(light.innerConeDegrees).add(light.outerConeDegrees);
+        }
+    }
     const Environment& environment = scene.environment;
     hasher.add(static_cast<std::uint32_t>(environment.kind));
     for (const glm::vec3& colour :

@@ -4,6 +4,8 @@
 #include "scene/gltf_accessor.hpp"
 #include "scene/gltf_animation.hpp"
 #include "scene/gltf_image.hpp"
+#include "scene/gltf_lights.hpp"
+#include "scene/gltf_uv_mapping.hpp"
 #include "scene/mesh_tools.hpp"
 
 #include <algorithm>
@@ -64,6 +66,8 @@ public:
         if (scene_.instances.empty())
             errors_.fail(indexed("scenes", static_cast<std::size_t>(sceneIndex)),
                          "the scene contains no triangles");
+        for (const auto& [node, light] : nodeLights_)
+            scene_.lights.push_back(light);
         finishScene(scene_);
         GltfScene result{std::move(scene_), std::nullopt};
         if (readCamera_ && cameraNode_)
@@ -154,6 +158,12 @@ private:
             if (node.mesh != -1)
                 for (std::uint32_t mesh : meshesOf(node.mesh, nodePath + ".mesh"))
                     scene_.instances.push_back({mesh, world, motion.value_or(InstanceMotion{})});
+            if (const auto light = gltfNodeLight(model_, node, world, nodePath, errors_)) {
+                if (motion)
+                    errors_.fail(nodePath, "the node carries a light and is animated or below an "
+                                           "animated node (moving lights are not supported)");
+                nodeLights_.emplace(index, *light);
+            }
             if (node.camera != -1 && (!cameraNode_ || cameraNode_->index > index))
                 cameraNode_ = CameraNode{index, world};
             stack.push_back({step.node, world, true, std::nullopt});
@@ -208,15 +218,20 @@ private:
         const std::string meshPath = indexed("meshes", static_cast<std::size_t>(meshIndex));
         for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
             const std::string primitivePath = meshPath + "." + indexed("primitives", i);
-            std::optional<Mesh> converted = primitive(mesh.primitives[i], primitivePath);
+            const int mode = mesh.primitives[i].mode;
+            if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP)
+                continue;
+            const std::uint32_t material =
+                materialOf(mesh.primitives[i].material, primitivePath + ".material");
+            const UvMapping& uvMapping = uvMappings_.at(material);
+            std::optional<Mesh> converted = primitive(mesh.primitives[i], primitivePath, uvMapping);
             if (!converted)
                 continue;
             converted->name = (mesh.name.empty() ? meshPath : mesh.name) + "#" + std::to_string(i);
-            const std::uint32_t material =
-                materialOf(mesh.primitives[i].material, primitivePath + ".material");
             if (isTextured(scene_.materials[material]) && converted->uvs.empty())
                 errors_.fail(primitivePath, "its material is textured, but the primitive has no "
-                                            "TEXCOORD_0");
+                                            "TEXCOORD_" +
+                                                std::to_string(uvMapping.set));
             entry->second.push_back(addMesh(scene_, std::move(*converted), material));
         }
         return entry->second;
@@ -238,10 +253,10 @@ private:
         return values;
     }
 
-    std::optional<Mesh> primitive(const tinygltf::Primitive& primitive, const std::string& path) {
+    // Points and lines are skipped by the caller.
+    std::optional<Mesh> primitive(const tinygltf::Primitive& primitive, const std::string& path,
+                                  const UvMapping& uvMapping) {
         const int mode = primitive.mode;
-        if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP)
-            return std::nullopt;
         if (mode < TINYGLTF_MODE_TRIANGLES || mode > TINYGLTF_MODE_TRIANGLE_FAN)
             errors_.fail(path + ".mode", "unknown primitive mode " + std::to_string(mode));
         const auto position = primitive.attributes.find("POSITION");
@@ -255,8 +270,9 @@ private:
             attribute(primitive, "NORMAL", 3, ComponentRule::Float, vertexCount, path);
         const std::vector<float> tangents =
             attribute(primitive, "TANGENT", 4, ComponentRule::Float, vertexCount, path);
+        const std::string uvSet = "TEXCOORD_" + std::to_string(uvMapping.set);
         const std::vector<float> uvs = attribute(
-            primitive, "TEXCOORD_0", 2, ComponentRule::FloatOrNormalised, vertexCount, path);
+            primitive, uvSet.c_str(), 2, ComponentRule::FloatOrNormalised, vertexCount, path);
         Mesh mesh;
         for (std::size_t i = 0; i < vertexCount; ++i) {
             mesh.positions.emplace_back(positions[3 * i], positions[3 * i + 1],
@@ -267,7 +283,7 @@ private:
                 mesh.tangents.emplace_back(tangents[4 * i], tangents[4 * i + 1],
                                            tangents[4 * i + 2], tangents[4 * i + 3] < 0 ? -1 : 1);
             if (!uvs.empty())
-                mesh.uvs.emplace_back(uvs[2 * i], uvs[2 * i + 1]);
+                mesh.uvs.push_back(uvMapping.apply(glm::vec2(uvs[2 * i], uvs[2 * i + 1])));
         }
         mesh.triangles = triangles(primitive, mode, vertexCount, path);
         if (mesh.triangles.empty())
@@ -354,6 +370,7 @@ private:
             index < 0 ? path : indexed("materials", static_cast<std::size_t>(index));
         const std::uint32_t converted = addMaterial(scene_, material(source, materialPath));
         materials_.emplace(index, converted);
+        uvMappings_.emplace(converted, gltfUvMapping(source, materialPath, errors_));
         return converted;
     }
 
@@ -377,16 +394,20 @@ private:
             if (coat.coverage > 0.0f)
                 material.layers.push_back(coat);
         }
-        MaterialLayer specular;
-        specular.kind = LayerKind::DielectricCoat;
-        specular.roughness = roughness;
-        material.layers.push_back(specular);
-        MaterialLayer base;
-        base.kind = LayerKind::Diffuse;
-        base.albedo = glm::clamp(glm::vec3(vectorOf<4>(pbr.baseColorFactor)), 0.0f, 1.0f);
-        base.roughness = roughness;
-        base.metalness = unit(pbr.metallicFactor);
-        material.layers.push_back(base);
+        if (const auto glass = glassBase(source, roughness, path)) {
+            material.layers.push_back(*glass);
+        } else {
+            MaterialLayer specular;
+            specular.kind = LayerKind::DielectricCoat;
+            specular.roughness = roughness;
+            material.layers.push_back(specular);
+            MaterialLayer base;
+            base.kind = LayerKind::Diffuse;
+            base.albedo = glm::clamp(glm::vec3(vectorOf<4>(pbr.baseColorFactor)), 0.0f, 1.0f);
+            base.roughness = roughness;
+            base.metalness = unit(pbr.metallicFactor);
+            material.layers.push_back(base);
+        }
         float strength = 1.0f;
         if (const auto emissive = source.extensions.find("KHR_materials_emissive_strength");
             emissive != source.extensions.end())
@@ -394,16 +415,60 @@ private:
         material.emission =
             glm::max(vectorOf<3>(source.emissiveFactor) * strength, glm::vec3(0.0f));
         MaterialTextures& textures = material.textures;
-        textures.baseColor = texture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                     true, path + ".pbrMetallicRoughness.baseColorTexture");
-        textures.roughness =
-            texture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                    false, path + ".pbrMetallicRoughness.metallicRoughnessTexture");
+        textures.baseColor = texture(pbr.baseColorTexture.index, true,
+                                     path + ".pbrMetallicRoughness.baseColorTexture");
+        textures.roughness = texture(pbr.metallicRoughnessTexture.index, false,
+                                     path + ".pbrMetallicRoughness.metallicRoughnessTexture");
         textures.metalness = textures.roughness;
-        textures.normal = texture(source.normalTexture.index, source.normalTexture.texCoord, false,
-                                  path + ".normalTexture");
+        textures.normal = texture(source.normalTexture.index, false, path + ".normalTexture");
         textures.normalScale = static_cast<float>(source.normalTexture.scale);
         return material;
+    }
+
+    // KHR_materials_transmission (with _ior and _volume): a transmissionFactor of 0.5 or more
+    // makes the base glass, glint's Dielectric layer (its own Fresnel reflection replaces the
+    // 4% specular coat), refracting with the file's ior and absorbing inside as the volume's
+    // attenuation says. Below 0.5 the base stays opaque: glint's stack has no partly
+    // transmissive base.
+    std::optional<MaterialLayer> glassBase(const tinygltf::Material& source, float roughness,
+                                           const std::string& path) const {
+        const auto extension = [&source](const char* name) -> const tinygltf::Value* {
+            const auto found = source.extensions.find(name);
+            return found == source.extensions.end() ? nullptr : &found->second;
+        };
+        const tinygltf::Value* transmission = extension("KHR_materials_transmission");
+        if (!transmission || number(*transmission, "transmissionFactor", 0.0) < 0.5)
+            return std::nullopt;
+        MaterialLayer glass;
+        glass.kind = LayerKind::Dielectric;
+        glass.roughness = roughness;
+        if (const tinygltf::Value* ior = extension("KHR_materials_ior")) {
+            const double value = number(*ior, "ior", 1.5);
+            if (!(value >= 1.0 && value <= 4.0))
+                errors_.fail(path + ".extensions.KHR_materials_ior.ior", "must be in [1, 4]");
+            glass.ior = static_cast<float>(value);
+        }
+        if (const tinygltf::Value* volume = extension("KHR_materials_volume")) {
+            const std::string volumePath = path + ".extensions.KHR_materials_volume";
+            const double distance = number(*volume, "attenuationDistance", INFINITY);
+            if (!(distance > 0.0))
+                errors_.fail(volumePath + ".attenuationDistance", "must be greater than 0");
+            glm::vec3 color(1.0f);
+            if (volume->Has("attenuationColor")) {
+                const tinygltf::Value& value = volume->Get("attenuationColor");
+                for (int c = 0; c < 3; ++c)
+                    color[c] = static_cast<float>(value.Get(c).GetNumberAsDouble());
+                if (glm::any(glm::lessThan(color, glm::vec3(0.0f))) ||
+                    glm::any(glm::greaterThan(color, glm::vec3(1.0f))))
+                    errors_.fail(volumePath + ".attenuationColor", "must be in [0, 1]");
+            }
+            // Beer-Lambert: the colour remains after `distance` metres; a black colour absorbs
+            // within a micrometre.
+            glass.absorption =
+                -glm::log(glm::max(color, glm::vec3(1e-30f))) / static_cast<float>(distance);
+            glass.absorption = glm::min(glass.absorption, glm::vec3(1e6f));
+        }
+        return glass;
     }
 
     static double number(const tinygltf::Value& object, const char* key, double fallback) {
@@ -412,12 +477,10 @@ private:
         return object.Get(key).GetNumberAsDouble();
     }
 
-    int texture(int index, int texCoord, bool srgb, const std::string& path) {
+    // The coordinates it reads are the material's UvMapping.
+    int texture(int index, bool srgb, const std::string& path) {
         if (index < 0)
             return -1;
-        if (texCoord != 0)
-            errors_.fail(path + ".texCoord", "TEXCOORD_" + std::to_string(texCoord) +
-                                                 " is not supported, only TEXCOORD_0");
         const tinygltf::Texture& source =
             element(model_.textures, index, "textures", path + ".index", errors_);
         const std::string texturePath = indexed("textures", static_cast<std::size_t>(index));
@@ -440,8 +503,10 @@ private:
     Scene scene_;
     std::optional<CameraNode> cameraNode_;             // the first node in node order with a camera
     std::map<int, std::vector<MotionKey>> animations_; // per animated node
+    std::map<std::size_t, PunctualLight> nodeLights_;  // by node index: the file's order
     std::map<int, std::vector<std::uint32_t>> meshes_;
     std::map<int, std::uint32_t> materials_;
+    std::map<std::uint32_t, UvMapping> uvMappings_; // per converted material
     std::map<std::pair<int, bool>, int> textures_;
 };
 

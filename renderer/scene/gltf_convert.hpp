@@ -15,15 +15,20 @@
 //   Diffuse, albedo = baseColorFactor.rgb, roughness = roughnessFactor,
 //       metalness = metallicFactor (the base turns into a conductor with F0 = albedo).
 // At metalness 1 the coat still adds its 4% reflection over the metal; glTF has none there.
+// KHR_materials_transmission >= 0.5 replaces the coat and the diffuse base by a Dielectric base
+// with KHR_materials_ior's ior and KHR_materials_volume's attenuation as absorption.
 // Emission = emissiveFactor (times KHR_materials_emissive_strength). Textures: baseColorTexture
 // (sRGB) -> baseColor; metallicRoughnessTexture -> roughness (green) and metalness (blue);
-// normalTexture -> normal with its scale. Only TEXCOORD_0 is read.
+// normalTexture -> normal with its scale. The texture coordinates are the set the material's
+// textures read, with their KHR_texture_transform applied (gltf_uv_mapping.hpp).
 // Camera: the perspective camera of the first node (in node order) reached from the scene that has
 // one, with its yfov (its aspectRatio is not applied: the render's size decides); an orthographic
 // one there is an error.
+// Animations: the first animation's node channels (gltf_animation.hpp). Lights:
+// KHR_lights_punctual's point, spot and directional lights (gltf_lights.hpp); a light on an
+// animated node is an error.
 // Not carried over: alpha (surfaces are opaque), occlusion and emissive textures, samplers
-// (textures repeat), KHR_texture_transform, clearcoat textures, skins, morph targets,
-// animations, punctual lights.
+// (textures repeat), clearcoat textures, skins, morph targets.
 
 #include "scene/scene.hpp"
 
@@ -37,7 +42,8 @@ class Model;
 namespace glint::scene {
 
 struct GltfScene {
-    // Meshes, materials, textures and instances; camera, sun and environment keep their defaults.
+    // Meshes, materials, textures, instances and punctual lights; camera, sun and environment
+    // keep their defaults.
     Scene scene;
     std::optional<Camera> camera; // the file's, when it has one
 };

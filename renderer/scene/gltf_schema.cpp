@@ -152,9 +152,34 @@ constexpr Rule clearcoatRules[] = {
     nested("clearcoatRoughnessTexture", JsonShape::Object, textureInfoRules),
     nested("clearcoatNormalTexture", JsonShape::Object, textureInfoRules)};
 constexpr Rule emissiveStrengthRules[] = {scalar("emissiveStrength", JsonShape::Number)};
+constexpr Rule spotRules[] = {scalar("innerConeAngle", JsonShape::Number),
+                              scalar("outerConeAngle", JsonShape::Number)};
+constexpr Rule lightRules[] = {scalar("type", JsonShape::String, true), numbers("color", 3),
+                               scalar("intensity", JsonShape::Number),
+                               scalar("range", JsonShape::Number),
+                               nested("spot", JsonShape::Object, spotRules)};
+// The document's "lights" and a node's "light" share the extension's name.
+constexpr Rule lightsPunctualRules[] = {nested("lights", JsonShape::Objects, lightRules),
+                                        scalar("light", JsonShape::Index)};
+constexpr Rule textureTransformRules[] = {
+    numbers("offset", 2), scalar("rotation", JsonShape::Number), numbers("scale", 2),
+    scalar("texCoord", JsonShape::Index)};
+constexpr Rule transmissionRules[] = {
+    scalar("transmissionFactor", JsonShape::Number),
+    nested("transmissionTexture", JsonShape::Object, textureInfoRules)};
+constexpr Rule iorRules[] = {scalar("ior", JsonShape::Number)};
+constexpr Rule volumeRules[] = {scalar("thicknessFactor", JsonShape::Number),
+                                nested("thicknessTexture", JsonShape::Object, textureInfoRules),
+                                scalar("attenuationDistance", JsonShape::Number),
+                                numbers("attenuationColor", 3)};
 constexpr std::array supportedExtensions = {
+    nested("KHR_materials_transmission", JsonShape::Object, transmissionRules),
+    nested("KHR_materials_ior", JsonShape::Object, iorRules),
+    nested("KHR_materials_volume", JsonShape::Object, volumeRules),
+    nested("KHR_texture_transform", JsonShape::Object, textureTransformRules),
     nested("KHR_materials_clearcoat", JsonShape::Object, clearcoatRules),
-    nested("KHR_materials_emissive_strength", JsonShape::Object, emissiveStrengthRules)};
+    nested("KHR_materials_emissive_strength", JsonShape::Object, emissiveStrengthRules),
+    nested("KHR_lights_punctual", JsonShape::Object, lightsPunctualRules)};
 
 void checkObject(const JsonNode& node, const Rule* rules, std::size_t count);
 

@@ -179,6 +179,13 @@ glm::vec3 JsonNode::positiveVec3() const {
     return vec3Of([](const JsonNode& component) { return component.positive(); });
 }
 
+glm::vec3 JsonNode::direction() const {
+    const glm::vec3 v = vec3();
+    if (!(glm::length(v) > 0.0f))
+        fail("the direction has zero length");
+    return std::abs(glm::length(v) - 1.0f) <= 1e-6f ? v : glm::normalize(v);
+}
+
 std::vector<float> JsonNode::tuples(std::size_t width) const {
     expect(value_->is_array(), "an array");
     std::vector<float> flat;

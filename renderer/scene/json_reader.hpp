@@ -44,6 +44,7 @@ public:
     glm::vec3 vec3() const;
     glm::vec3 vec3(float min, float max) const; // each component in [min, max]
     glm::vec3 positiveVec3() const;
+    glm::vec3 direction() const; // a vector of non-zero length, normalised
     std::vector<float> numbers(std::size_t count) const;
 
     // Dense arrays of tuples (mesh data), read without one JsonNode per element.

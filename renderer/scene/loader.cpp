@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <iostream>
 
 namespace glint::scene {
 
@@ -29,26 +30,35 @@ const std::vector<BuiltinScene>& builtinScenes() {
     return scenes;
 }
 
-bool emitsLight(const Scene& scene) {
-    return std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
-        return m.emission.r > 0.0f || m.emission.g > 0.0f || m.emission.b > 0.0f;
-    });
+std::size_t emissiveMaterialCount(const Scene& scene) {
+    return static_cast<std::size_t>(
+        std::count_if(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
+            return m.emission.r > 0.0f || m.emission.g > 0.0f || m.emission.b > 0.0f;
+        }));
 }
 
 // The file's own camera, else one that frames the scene. Lighting as authored: a file with
-// emissive materials is lit by them alone (no sun, a black environment); one with no light of
-// its own gets the default sun and sky, so it is not rendered black.
+// punctual lights or emissive materials is lit by them alone (no sun, a black environment);
+// one with no light of its own gets the default sun and sky, so it is not rendered black. The
+// log says which rule applied.
 Scene openGltf(const std::filesystem::path& path) {
     GltfScene file = importGltfScene(path);
     Scene& scene = file.scene;
     scene.name = path.stem().string();
     scene.camera = file.camera ? *file.camera : cameraFraming(scene.worldBounds());
-    if (emitsLight(scene)) {
+    const std::size_t emissive = emissiveMaterialCount(scene);
+    if (!scene.lights.empty() || emissive > 0) {
         scene.sun.reset();
         scene.environment =
             Environment{.kind = EnvironmentKind::Constant, .constant = glm::vec3(0.0f)};
+        std::clog << path.string() << ": lit by its own " << scene.lights.size()
+                  << " punctual light(s) and " << emissive
+                  << " emissive material(s) alone (no default sun and sky)\n";
     } else {
         scene.sun = defaultSun();
+        std::clog << path.string()
+                  << ": no punctual light and no emissive material: lit by the default sun and "
+                     "sky\n";
     }
     return std::move(scene);
 }

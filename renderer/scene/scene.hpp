@@ -109,6 +109,22 @@ struct Sun {
     glm::vec3 irradiance{3.0f}; // W/m^2 per channel on a surface facing the sun
 };
 
+enum class LightKind { Point, Spot, Directional };
+
+// A light without extent (glTF's KHR_lights_punctual), in the units of material emission:
+// point and spot lights give radiant intensity, so a surface at distance d facing one receives
+// intensity / d^2 as irradiance; a directional light gives `intensity` as irradiance everywhere.
+struct PunctualLight {
+    std::string name;
+    LightKind kind = LightKind::Point;
+    glm::vec3 position{0.0f};               // point, spot
+    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // spot, directional: unit, the way the light travels
+    glm::vec3 intensity{1.0f};              // per channel
+    float range = 0.0f; // point, spot: the light fades to nothing there (glTF's window); 0: none
+    float innerConeDegrees = 0.0f;  // spot: full intensity within this angle of `direction`
+    float outerConeDegrees = 45.0f; // spot: none beyond it
+};
+
 enum class EnvironmentKind { Constant, GradientSky };
 
 // GradientSky is shading/sky.glsl's model (horizon-to-zenith blend, constant ground colour).
@@ -138,6 +154,7 @@ struct Scene {
     std::vector<TextureImage> textures;
     Camera camera;
     std::optional<Sun> sun;
+    std::vector<PunctualLight> lights;
     Environment environment;
 
     std::size_t triangleCount() const; // over instances

@@ -105,6 +105,9 @@ public:
             scene_.environment = readEnvironment(*environment);
         if (const auto sun = top.optional("sun"))
             scene_.sun = readSun(*sun);
+        if (const auto lights = top.optional("lights"))
+            for (const JsonNode& light : lights->elements())
+                scene_.lights.push_back(readLight(light));
         if (const auto camera = top.optional("camera"))
             scene_.camera = readCamera(*camera);
         else
@@ -336,6 +339,7 @@ private:
         const auto motionNode = object.optional("motion");
         if (mesh.has_value() == gltf.has_value())
             node.fail("an instance has exactly one of 'mesh' and 'gltf'");
+        const std::optional<JsonNode> withLights = gltf ? object.optional("lights") : std::nullopt;
         object.finish();
         // A moving instance animates its placement's frame; what it places sits inside it. A
         // glTF file's own animation moves its nodes inside the placement.
@@ -380,8 +384,21 @@ private:
             // Each glTF file is imported once; further instances reuse its meshes.
             Scene part = loadReferenced(*gltf, [&file] { return importGltf(file); });
             const std::uint32_t meshBase = appendAssets(scene_, part);
-            included =
-                gltfIncludes_.emplace(key, GltfInclude{std::move(part.instances), meshBase}).first;
+            included = gltfIncludes_
+                           .emplace(key, GltfInclude{std::move(part.instances),
+                                                     std::move(part.lights), meshBase})
+                           .first;
+        }
+        // The file's lights come along unless the include says "lights": false.
+        if (!included->second.lights.empty() && (!withLights || withLights->boolean())) {
+            if (motionNode)
+                motionNode->fail("the glTF file has lights, which cannot move; place it with "
+                                 "\"lights\": false or without motion");
+            for (PunctualLight light : included->second.lights) {
+                light.position = glm::vec3(transform * glm::vec4(light.position, 1.0f));
+                light.direction = glm::normalize(glm::mat3(transform) * light.direction);
+                scene_.lights.push_back(std::move(light));
+            }
         }
         for (const Instance& instance : included->second.instances)
             place(instance.mesh + included->second.meshBase, instance.transform, instance.motion);
@@ -484,7 +501,7 @@ private:
     static Sun readSun(const JsonNode& node) {
         JsonObject object(node);
         Sun sun;
-        sun.direction = direction(object.required("direction"));
+        sun.direction = object.required("direction").direction();
         sun.angularRadiusDegrees =
             object.number("angular_radius_degrees", 0.0f, 45.0f, sun.angularRadiusDegrees);
         sun.irradiance = object.vec3("irradiance", 0.0f, noLimit, sun.irradiance);
@@ -492,11 +509,42 @@ private:
         return sun;
     }
 
-    static glm::vec3 direction(const JsonNode& node) {
-        const glm::vec3 v = node.vec3();
-        if (!(glm::length(v) > 0.0f))
-            node.fail("the direction has zero length");
-        return isUnitLength(v) ? v : glm::normalize(v);
+    static PunctualLight readLight(const JsonNode& node) {
+        JsonObject object(node);
+        PunctualLight light;
+        const JsonNode typeNode = object.required("type");
+        const std::string type = typeNode.string();
+        if (type == "point")
+            light.kind = LightKind::Point;
+        else if (type == "spot")
+            light.kind = LightKind::Spot;
+        else if (type == "directional")
+            light.kind = LightKind::Directional;
+        else
+            typeNode.fail("unknown light type '" + type + "' (allowed: point, spot, directional)");
+        if (const auto name = object.optional("name"))
+            light.name = name->string();
+        light.intensity = object.required("intensity").vec3(0.0f, noLimit);
+        if (light.kind != LightKind::Directional) {
+            light.position = object.required("position").vec3();
+            if (const auto range = object.optional("range"))
+                light.range = range->positive();
+        }
+        if (light.kind != LightKind::Point)
+            light.direction = object.required("direction").direction();
+        if (light.kind == LightKind::Spot) {
+            const JsonNode outer = object.required("outer_cone_degrees");
+            light.outerConeDegrees = outer.number(0.0f, 90.0f);
+            if (light.outerConeDegrees <= 0.0f)
+                outer.fail("the cone must be wider than 0 degrees");
+            if (const auto inner = object.optional("inner_cone_degrees")) {
+                light.innerConeDegrees = inner->number(0.0f, 90.0f);
+                if (light.innerConeDegrees >= light.outerConeDegrees)
+                    inner->fail("must be less than outer_cone_degrees");
+            }
+        }
+        object.finish();
+        return light;
     }
 
     static Camera readCamera(const JsonNode& node) {
@@ -507,7 +555,7 @@ private:
         camera.target = target.vec3();
         const auto up = object.optional("up");
         if (up)
-            camera.up = direction(*up);
+            camera.up = up->direction();
         camera.verticalFovDegrees = object.number("fov_degrees", 1.0f, 179.0f, 45.0f);
         const glm::vec3 view = camera.target - camera.position;
         if (!(glm::length(view) > 0.0f))
@@ -541,7 +589,8 @@ private:
 
     struct GltfInclude {
         std::vector<Instance> instances; // as imported, before placement
-        std::uint32_t meshBase = 0;      // index of the file's first mesh in the scene
+        std::vector<PunctualLight> lights;
+        std::uint32_t meshBase = 0; // index of the file's first mesh in the scene
     };
 
     JsonNode root_;

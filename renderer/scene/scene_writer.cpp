@@ -142,6 +142,30 @@ Json cameraJson(const Camera& camera) {
     return json;
 }
 
+Json lightsJson(const std::vector<PunctualLight>& lights) {
+    Json array = Json::array();
+    for (const PunctualLight& light : lights) {
+        const char* types[] = {"point", "spot", "directional"};
+        Json json = {{"type", types[static_cast<int>(light.kind)]},
+                     {"intensity", vec(light.intensity)}};
+        if (!light.name.empty())
+            json["name"] = light.name;
+        if (light.kind != LightKind::Directional) {
+            json["position"] = vec(light.position);
+            if (light.range > 0.0f)
+                json["range"] = light.range;
+        }
+        if (light.kind != LightKind::Point)
+            json["direction"] = vec(light.direction);
+        if (light.kind == LightKind::Spot) {
+            json["inner_cone_degrees"] = light.innerConeDegrees;
+            json["outer_cone_degrees"] = light.outerConeDegrees;
+        }
+        array.push_back(json);
+    }
+    return array;
+}
+
 Json environmentJson(const Environment& environment) {
     if (environment.kind == EnvironmentKind::Constant)
         return {{"kind", "constant"}, {"color", vec(environment.constant)}};
@@ -208,6 +232,8 @@ std::string formatSceneFile(const Scene& scene) {
         document["sun"] = {{"direction", vec(scene.sun->direction)},
                            {"angular_radius_degrees", scene.sun->angularRadiusDegrees},
                            {"irradiance", vec(scene.sun->irradiance)}};
+    if (!scene.lights.empty())
+        document["lights"] = lightsJson(scene.lights);
     document["environment"] = environmentJson(scene.environment);
     return document.dump() + "\n";
 }

@@ -46,7 +46,26 @@ GLINT_FN vec3 sunLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, ui
     return f * abs(wiLocal.z) * vec3(lights.sunRadiance) * lights.sunRadiance.w;
 }
 
-// One-sample estimate of the area lights' unshadowed contribution.
+// The punctual lights' unshadowed contribution, each light evaluated exactly (they are few,
+// and a sample of one per pixel would be noise the ratio estimator does not remove).
+GLINT_FN vec3 punctualLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s,
+                               IN(vec3) wo, uint lobes) {
+    vec3 sum = vec3(0.0f);
+    uint first = uint(lights.punctual.x + 0.5f);
+    uint end = first + uint(lights.punctual.y + 0.5f);
+    vec3 woLocal = surfaceToLocal(s, wo);
+    for (uint i = first; i < end; ++i) {
+        LightSample l = samplePunctualLight(GLINT_LOCAL_LIGHT(i), s.position, 1.0f);
+        if (!l.valid)
+            continue;
+        vec3 wiLocal = surfaceToLocal(s, l.direction);
+        sum += lightingBsdf(s.material, woLocal, wiLocal, lobes) * abs(wiLocal.z) * l.radiance;
+    }
+    return sum;
+}
+
+// One-sample estimate of the emissive triangles' unshadowed contribution (a punctual light
+// drawn from the shared CDF contributes nothing here: punctualLighting adds it).
 GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo,
                            IN(vec3) u, uint lobes) {
     if (lights.probabilities.z < 0.5f)
@@ -55,7 +74,7 @@ GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface
     // Rescaled into the area-light class of sampleLight's first coordinate.
     float ux = min(lights.probabilities.x + u.x * share, 0.99999994f);
     LightSample l = sampleLight(GLINT_SCENE_ARGS lights, s.position, vec3(ux, u.y, u.z));
-    if (!l.valid || l.pdf <= 0.0f)
+    if (!l.valid || l.pdf <= 0.0f || l.delta)
         return vec3(0.0f);
     vec3 wiLocal = surfaceToLocal(s, l.direction);
     vec3 f = lightingBsdf(s.material, surfaceToLocal(s, wo), wiLocal, lobes);
@@ -77,19 +96,21 @@ GLINT_FN vec3 skyLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, IN
 // path tracer's light sampling), MIS-weighted against the reflection rays, which reach the same
 // lights themselves (path_tracer.glsl's firstRayPdf). `visibility`: the sun's, the area lights'
 // and the sky's (shadow and AO signals). A near-mirror shows the sun disc through its rays, a
-// rough surface its highlight through this sample.
+// rough surface its highlight through this sample. Punctual lights, which no ray reaches, are
+// added exactly (times the local lights' visibility) instead of being sampled.
 GLINT_FN vec3 specularLightSample(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s,
                                   IN(vec3) wo, IN(vec3) u, IN(vec3) visibility) {
+    vec3 punctual = punctualLighting(GLINT_SCENE_ARGS lights, s, wo, kLobeSpecular) * visibility.y;
     LightSample l = sampleLight(GLINT_SCENE_ARGS lights, s.position, u);
-    if (!l.valid || l.pdf <= 0.0f)
-        return vec3(0.0f);
+    if (!l.valid || l.pdf <= 0.0f || l.delta)
+        return punctual;
     vec3 woLocal = surfaceToLocal(s, wo);
     vec3 wiLocal = surfaceToLocal(s, l.direction);
     vec3 f = evaluateBsdfLobes(s.material, woLocal, wiLocal).specular;
     float weight = powerHeuristic(l.pdf, specularReflectionPdf(s.material, woLocal, wiLocal));
     float visible =
         !l.distant ? visibility.y : (insideSun(lights, l.direction) ? visibility.x : visibility.z);
-    return f * abs(wiLocal.z) * l.radiance * (weight * visible / l.pdf);
+    return punctual + f * abs(wiLocal.z) * l.radiance * (weight * visible / l.pdf);
 }
 
 GLINT_SHADING_END

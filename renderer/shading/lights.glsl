@@ -1,9 +1,10 @@
 // Light sampling for next-event estimation, shared by every tracer. Two classes of light,
 // chosen with the probabilities in SceneLights: distant light (environment, sampled uniformly,
-// mixed with the sun disc, sampled uniformly in its cone: one mixture over directions) and area
-// lights (emissive triangles by cumulative power). The pdfs are what multiple importance
-// sampling weighs BSDF-sampled paths against. The includer provides GLINT_LIGHTS() ->
-// SceneLights, GLINT_EMISSIVE(i) -> EmissiveTriangle and GLINT_TRIANGLE(i).
+// mixed with the sun disc, sampled uniformly in its cone: one mixture over directions) and local
+// lights (emissive triangles and punctual lights, chosen by power from one CDF). The pdfs are
+// what multiple importance sampling weighs BSDF-sampled paths against; punctual lights are
+// delta lights that no BSDF sample reaches. The includer provides GLINT_LIGHTS() -> SceneLights,
+// GLINT_LOCAL_LIGHT(i) -> LocalLight and GLINT_TRIANGLE(i).
 #ifndef GLINT_SHADING_LIGHTS_GLSL
 #define GLINT_SHADING_LIGHTS_GLSL
 
@@ -17,9 +18,12 @@ struct LightSample {
     vec3 direction; // unit, from the shaded point
     float distance; // to the sampled point; a huge value for distant light
     vec3 radiance;  // arriving along -direction if unoccluded
-    float pdf;      // solid angle, including the choice of class
+    float pdf;      // solid angle, including the choice of class; for a delta light the
+                    // probability of choosing it, and `radiance` the irradiance it gives
+                    // normal to `direction`
     bool valid;
-    bool distant;
+    bool distant; // the environment or the sun
+    bool delta;   // a punctual light: no BSDF sample reaches it, so no MIS
 };
 
 const float kDistantLight = 3.0e38f;
@@ -61,8 +65,8 @@ GLINT_FN float areaLightPdf(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(vec3) 
     if (emissiveIndex < 0.0f)
         return 0.0f;
     uint index = uint(emissiveIndex + 0.5f);
-    EmissiveTriangle light = GLINT_EMISSIVE(index);
-    float previous = index == 0u ? 0.0f : GLINT_EMISSIVE(index - 1u).info.x;
+    LocalLight light = GLINT_LOCAL_LIGHT(index);
+    float previous = index == 0u ? 0.0f : GLINT_LOCAL_LIGHT(index - 1u).info.x;
     vec3 toLight = onLight - point;
     float distanceSquared = dot(toLight, toLight);
     float cosLight = abs(dot(lightNormal, toLight)) / sqrt(distanceSquared);
@@ -82,11 +86,52 @@ GLINT_FN vec3 sampleSunDirection(IN(SceneLights) lights, IN(vec2) u) {
     return normalize(local.x * t + local.y * b + local.z * sun);
 }
 
+// glTF's recommended falloff: inverse square, windowed to reach zero at the range, and for a
+// spot a smooth step between the inner and outer cone.
+GLINT_FN float punctualAttenuation(IN(LocalLight) light, IN(vec3) fromLight, float distance) {
+    float attenuation = 1.0f / (distance * distance);
+    if (light.position.w > 0.0f) {
+        float ratio = distance / light.position.w;
+        attenuation *= clamp(1.0f - ratio * ratio * ratio * ratio, 0.0f, 1.0f);
+    }
+    if (light.info.w == kLightSpot) {
+        float cosOuter = light.axis.w;
+        float scale = 1.0f / max(light.emission.w - cosOuter, 1e-3f);
+        float cone = clamp((dot(fromLight, vec3(light.axis)) - cosOuter) * scale, 0.0f, 1.0f);
+        attenuation *= cone * cone;
+    }
+    return attenuation;
+}
+
+// The punctual light `light`, chosen with `probability`, seen from `point`.
+GLINT_FN LightSample samplePunctualLight(IN(LocalLight) light, IN(vec3) point, float probability) {
+    LightSample s;
+    s.distant = false;
+    s.delta = true;
+    s.pdf = probability;
+    if (light.info.w == kLightDirectional) {
+        s.direction = -vec3(light.axis);
+        s.distance = kDistantLight;
+        s.radiance = vec3(light.emission);
+        s.valid = probability > 0.0f;
+        return s;
+    }
+    vec3 toLight = vec3(light.position) - point;
+    s.distance = length(toLight);
+    s.direction = s.distance > 0.0f ? toLight / s.distance : vec3(0.0f, 0.0f, 1.0f);
+    s.radiance = s.distance > 0.0f
+                     ? vec3(light.emission) * punctualAttenuation(light, -s.direction, s.distance)
+                     : vec3(0.0f);
+    s.valid = probability > 0.0f && s.distance > 0.0f;
+    return s;
+}
+
 GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(vec3) point,
                                  IN(vec3) u) {
     LightSample s;
     s.valid = false;
     s.distant = false;
+    s.delta = false;
     s.pdf = 0.0f;
     s.distance = 0.0f;
     s.radiance = vec3(0.0f);
@@ -112,17 +157,22 @@ GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(v
     if (count == 0u)
         return s;
     float v = (u.x - lights.probabilities.x) / (1.0f - lights.probabilities.x);
-    // First emissive triangle whose cumulative probability reaches v.
+    // First local light whose cumulative probability reaches v.
     uint low = 0u;
     uint high = count - 1u;
     while (low < high) {
         uint middle = (low + high) / 2u;
-        if (GLINT_EMISSIVE(middle).info.x < v)
+        if (GLINT_LOCAL_LIGHT(middle).info.x < v)
             low = middle + 1u;
         else
             high = middle;
     }
-    EmissiveTriangle light = GLINT_EMISSIVE(low);
+    LocalLight light = GLINT_LOCAL_LIGHT(low);
+    if (light.info.w != kLightTriangle) {
+        float previous = low == 0u ? 0.0f : GLINT_LOCAL_LIGHT(low - 1u).info.x;
+        return samplePunctualLight(light, point,
+                                   (1.0f - lights.probabilities.x) * (light.info.x - previous));
+    }
     TriangleData triangle = GLINT_TRIANGLE(uint(light.info.y + 0.5f));
     vec3 a = vec3(triangle.position0);
     vec3 b = vec3(triangle.position1);

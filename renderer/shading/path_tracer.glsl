@@ -48,7 +48,8 @@ GLINT_FN BsdfLobes directLightSample(GLINT_SCENE_PARAMS IN(SceneLights) lights, 
     rays++;
     if (GLINT_TRACE_ANY(shadow))
         return noLobes();
-    misWeight = powerHeuristic(light.pdf, bsdfPdf(surface.material, woLocal, wiLocal));
+    misWeight =
+        light.delta ? 1.0f : powerHeuristic(light.pdf, bsdfPdf(surface.material, woLocal, wiLocal));
     float weight = misWeighted ? misWeight : 1.0f;
     return scaledLobes(f, abs(wiLocal.z) * light.radiance * (weight / light.pdf));
 }

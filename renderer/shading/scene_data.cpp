@@ -9,8 +9,8 @@
 namespace glint::shading {
 
 static_assert(sizeof(TriangleData) == 160 && sizeof(MaterialTextures) == 32 &&
-                  sizeof(TextureInfo) == 16 && sizeof(EmissiveTriangle) == 32 &&
-                  sizeof(SceneLights) == 112,
+                  sizeof(TextureInfo) == 16 && sizeof(LocalLight) == 64 &&
+                  sizeof(SceneLights) == 128,
               "must match the std430 layouts of scene_layout.glsl");
 
 namespace {
@@ -73,9 +73,41 @@ void addMaterialsAndTextures(const scene::Scene& scene, SceneData& data) {
         data.texels.emplace_back(0.0f); // keeps the GPU buffer non-empty
 }
 
-void addEmissive(const scene::Scene& scene, SceneData& data) {
+// Selection weight of each local light: its power over pi (a one-sided emitter of radiance L
+// and area A sends pi L A; a point light of intensity I sends 4 pi I; a directional light is
+// weighed by what crosses the scene's bounding sphere).
+float punctualWeight(const scene::PunctualLight& light, float sceneRadius) {
+    const float intensity = luminance(light.intensity);
+    switch (light.kind) {
+    case scene::LightKind::Point:
+        return 4.0f * intensity;
+    case scene::LightKind::Spot:
+        return 2.0f * (1.0f - std::cos(glm::radians(light.outerConeDegrees))) * intensity;
+    case scene::LightKind::Directional:
+        return sceneRadius * sceneRadius * intensity;
+    }
+    return 0.0f;
+}
+
+LocalLight punctualRecord(const scene::PunctualLight& light) {
+    const float kinds[] = {kLightPoint, kLightSpot, kLightDirectional};
+    const bool spot = light.kind == scene::LightKind::Spot;
+    return {
+        glm::vec4(light.intensity, spot ? std::cos(glm::radians(light.innerConeDegrees)) : 0.0f),
+        glm::vec4(0.0f, -1.0f, 0.0f, kinds[static_cast<int>(light.kind)]),
+        glm::vec4(light.position, light.range),
+        glm::vec4(glm::normalize(light.direction),
+                  spot ? std::cos(glm::radians(light.outerConeDegrees)) : 0.0f)};
+}
+
+void addLocalLights(const scene::Scene& scene, SceneData& data) {
     double total = 0.0;
     std::vector<double> cumulative;
+    const auto add = [&](const LocalLight& light, float weight) {
+        data.localLights.push_back(light);
+        total += weight;
+        cumulative.push_back(total);
+    };
     for (std::uint32_t t = 0; t < data.triangles.size(); ++t) {
         TriangleData& triangle = data.triangles[t];
         const scene::Material& material = scene.materials[std::size_t(triangle.info.x)];
@@ -83,23 +115,26 @@ void addEmissive(const scene::Scene& scene, SceneData& data) {
         const float area = 0.5f * glm::length(glm::cross(b - a, c - a));
         if (luminance(material.emission) <= 0.0f || area <= 0.0f)
             continue;
-        triangle.info.y = float(data.emissive.size());
-        data.emissive.push_back(
-            {glm::vec4(material.emission, area),
-             glm::vec4(0.0f, float(t), material.doubleSided ? 1.0f : 0.0f, 0.0f)});
-        total += area * luminance(material.emission);
-        cumulative.push_back(total);
+        triangle.info.y = float(data.localLights.size());
+        add({glm::vec4(material.emission, area),
+             glm::vec4(0.0f, float(t), material.doubleSided ? 1.0f : 0.0f, kLightTriangle),
+             glm::vec4(0.0f), glm::vec4(0.0f)},
+            area * luminance(material.emission));
     }
-    for (std::size_t i = 0; i < data.emissive.size(); ++i)
-        data.emissive[i].info.x =
-            i + 1 == data.emissive.size() ? 1.0f : float(cumulative[i] / total);
-    if (data.emissive.empty())
-        data.emissive.push_back({glm::vec4(0.0f), glm::vec4(0.0f)}); // never selected: count 0
+    const float sceneRadius = 0.5f * scene.worldBounds().extent();
+    data.lights.punctual.x = float(data.localLights.size());
+    for (const scene::PunctualLight& light : scene.lights)
+        if (const float weight = punctualWeight(light, sceneRadius); weight > 0.0f)
+            add(punctualRecord(light), weight);
+    data.lights.punctual.y = float(data.localLights.size()) - data.lights.punctual.x;
+    for (std::size_t i = 0; i < data.localLights.size(); ++i)
+        data.localLights[i].info.x =
+            i + 1 == data.localLights.size() ? 1.0f : float(cumulative[i] / total);
 }
 
-SceneLights makeLights(const scene::Scene& scene, std::size_t emissiveCount) {
+SceneLights makeLights(const scene::Scene& scene, std::size_t localCount) {
     SceneLights lights{};
-    const float distant = emissiveCount > 0 ? 0.5f : 1.0f;
+    const float distant = localCount > 0 ? 0.5f : 1.0f;
     float sunShare = 0.0f;
     if (scene.sun) {
         const float radius = glm::radians(scene.sun->angularRadiusDegrees);
@@ -114,7 +149,7 @@ SceneLights makeLights(const scene::Scene& scene, std::size_t emissiveCount) {
     }
     const scene::Environment& environment = scene.environment;
     lights.probabilities =
-        glm::vec4(distant, sunShare, float(emissiveCount),
+        glm::vec4(distant, sunShare, float(localCount),
                   environment.kind == scene::EnvironmentKind::GradientSky ? 1.0f : 0.0f);
     lights.environment = glm::vec4(environment.constant, 0.0f);
     lights.skyZenith = glm::vec4(environment.zenith, 0.0f);
@@ -129,9 +164,13 @@ SceneData buildSceneData(const scene::Scene& scene, const accel::WorldTriangles&
     SceneData data;
     addTriangles(scene, triangles, data);
     addMaterialsAndTextures(scene, data);
-    addEmissive(scene, data);
-    const bool hasEmissive = !(data.emissive.size() == 1 && data.emissive[0].emission.w == 0.0f);
-    data.lights = makeLights(scene, hasEmissive ? data.emissive.size() : 0);
+    addLocalLights(scene, data);
+    const glm::vec4 punctual = data.lights.punctual;
+    data.lights = makeLights(scene, data.localLights.size());
+    data.lights.punctual = punctual;
+    if (data.localLights.empty()) // keeps the GPU buffer non-empty; never chosen (count 0)
+        data.localLights.push_back(
+            {glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)});
     return data;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The scene as the shared integrator reads it (shading/scene_layout.glsl): world triangles with
-// their attributes, converted materials, textures as one texel array, emissive triangles with
-// their selection CDF, and the light parameters. Built once on the host; the CPU reference reads
-// it directly and the GPU path tracer uploads the same arrays.
+// their attributes, converted materials, textures as one texel array, the local lights
+// (emissive triangles and punctual lights) with their selection CDF, and the light parameters.
+// Built once on the host; the CPU reference reads it directly and the GPU path tracer uploads the
+// same arrays.
 
 #include "accel/world_triangles.hpp"
 #include "shading/material.glsl"
@@ -19,7 +20,7 @@ struct SceneData {
     std::vector<MaterialTextures> materialTextures;
     std::vector<TextureInfo> textures;
     std::vector<glm::vec4> texels;
-    std::vector<EmissiveTriangle> emissive;
+    std::vector<LocalLight> localLights; // emissive triangles, then punctual lights
     SceneLights lights;
 };
 

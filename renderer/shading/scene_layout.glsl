@@ -19,7 +19,7 @@ struct TriangleData {
     vec4 tangent0;  // xyz world tangent of corner 0; w: bitangent sign, 0 without tangents
     vec4 tangent1;
     vec4 tangent2;
-    vec4 info;      // x: material index, y: emissive-triangle index or -1, z: instance index
+    vec4 info;      // x: material index, y: its LocalLight index or -1, z: instance index
 };
 
 struct MaterialTextures {
@@ -31,20 +31,33 @@ struct TextureInfo {
     uvec4 placement; // x: first texel, y: width, z: height
 };
 
-struct EmissiveTriangle {
-    vec4 emission; // rgb: emitted radiance; w: area
-    vec4 info;     // x: cumulative selection probability, y: world triangle, z: 1 if double sided
+// The lights next-event estimation chooses among by power (one CDF): emissive triangles and
+// punctual lights (point, spot, directional).
+const float kLightTriangle = 0.0f;
+const float kLightPoint = 1.0f;
+const float kLightSpot = 2.0f;
+const float kLightDirectional = 3.0f;
+
+struct LocalLight {
+    vec4 emission; // rgb: radiance (triangle), intensity (point, spot) or irradiance
+                   // (directional); w: area (triangle), cos of the inner cone (spot)
+    vec4 info;     // x: cumulative selection probability, y: world triangle, z: 1 if double
+                   // sided, w: kind (kLight*)
+    vec4 position; // point, spot: xyz; w: range, 0 for none
+    vec4 axis;     // spot, directional: unit direction the light travels; w: cos of the outer
+                   // cone (spot)
 };
 
 struct SceneLights {
     vec4 sunDirection;   // xyz: unit direction to the sun; w: cos of its angular radius
     vec4 sunRadiance;    // rgb: radiance of the disc; w: solid angle of the disc
-    vec4 probabilities;  // x: distant-light class, y: sun within it, z: emissive triangle count,
+    vec4 probabilities;  // x: distant-light class, y: sun within it, z: local light count,
                          // w: environment kind (0 constant, 1 gradient sky)
     vec4 environment;    // rgb: constant radiance
     vec4 skyZenith;
     vec4 skyHorizon;
     vec4 skyGround;
+    vec4 punctual; // x: index of the first punctual light among the local lights, y: their count
 };
 
 GLINT_SHADING_END

@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Direct lighting of every G-buffer pixel with its full layered material: emission, the sun
-// times its shadow visibility, area lights (unshadowed estimate times their visibility ratio)
-// and the sky times the ambient occlusion. Pixels with no surface show the sky and sun disc.
+// times its shadow visibility, local lights, area and punctual (unshadowed estimate times their
+// visibility ratio) and the sky times the ambient occlusion. Pixels with no surface show the sky and sun disc.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -55,7 +55,8 @@ void main() {
         area += areaLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),
                              lobes);
     if (parameters.samples.x > 0u)
-        radiance += area / float(parameters.samples.x) * shadow.y;
+        area /= float(parameters.samples.x);
+    radiance += (area + punctualLighting(lights, s, wo, lobes)) * shadow.y;
     vec3 sky = vec3(0.0);
     for (uint i = 0u; i < parameters.samples.y; ++i)
         sky += skyLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),

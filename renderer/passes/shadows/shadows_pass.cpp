@@ -141,7 +141,7 @@ private:
 PassRegistration registration() {
     return SignalDenoiser::addTo(
         {"shadows",
-         "soft shadows from the sun and area lights, ray traced or shadow-mapped",
+         "soft shadows from the sun, area and punctual lights, ray traced or shadow-mapped",
          frames::kHybrid,
          true,
          {.creates = {{kRaw, kSignalFormat, TargetScale::Full, false,
@@ -149,12 +149,12 @@ PassRegistration registration() {
                        "traced visibility before denoising (.w: traced this frame)"},
                       {kVisibility, kSignalFormat, TargetScale::Full, false,
                        vk::ImageUsageFlagBits::eStorage,
-                       "denoised visibility: .x sun, .y area lights"}},
+                       "denoised visibility: .x sun, .y local lights"}},
           .reads = {required("gbuffer.visibility")}},
          &constructPass<ShadowsPass>,
          {raysPerPixelSetting("shadows.rpp"),
           choiceSetting("shadows.mode", {"raytrace", "raster"}, 0,
-                        "sun shadows by rays or by a shadow map (area lights always by rays)"),
+                        "sun shadows by rays or by a shadow map (local lights always by rays)"),
           {"shadows.map_size", SettingType::Int, 2048.0, 256.0, 8192.0,
            "shadow map resolution (raster mode)"},
           {"shadows.map_distance", SettingType::Float, 30.0, 0.1, 1e6,

@@ -1,9 +1,10 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Shadow visibility per pixel, before denoising: .x the sun's (fraction of shadow rays in its
-// cone that escape, or the shadow-map test in raster mode), .y the area lights' (unshadowed-
-// weighted fraction of light samples that are visible, the ratio Heitz et al. 2018 combine
-// with an unshadowed estimate), .w 1 where this pixel traced this frame.
+// cone that escape, or the shadow-map test in raster mode), .y the local lights' (emissive
+// triangles and punctual lights: unshadowed-weighted fraction of light samples that are
+// visible, the ratio Heitz et al. 2018 combine with an unshadowed estimate), .w 1 where this
+// pixel traced this frame.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -88,16 +89,19 @@ void main() {
         sun = visible / float(count);
     }
 
-    float area = 1.0;
+    // The local lights' ratio: unshadowed-weighted visible light over all of it, the emissive
+    // triangles' share estimated from `count` samples, each punctual light's exactly by one ray
+    // (every ray towards a point sees the same).
+    float local = 1.0;
     if (lights.probabilities.z > 0.5) {
         float weighted = 0.0;
         float total = 0.0;
         float areaShare = 1.0 - lights.probabilities.x;
         for (uint i = 0u; i < count; ++i) {
-            // Rescaled into the area-light class of sampleLight's first coordinate.
+            // Rescaled into the local-light class of sampleLight's first coordinate.
             float ux = min(lights.probabilities.x + nextFloat(rng) * areaShare, 0.99999994);
             LightSample l = sampleLight(lights, s.position, vec3(ux, nextFloat(rng), nextFloat(rng)));
-            if (!l.valid || l.pdf <= 0.0)
+            if (!l.valid || l.pdf <= 0.0 || l.delta)
                 continue;
             float w = luminance(l.radiance) * max(dot(l.direction, s.normal), 0.0) / l.pdf;
             if (w <= 0.0)
@@ -105,7 +109,23 @@ void main() {
             total += w;
             weighted += occluded(s, l.direction, l.distance * (1.0 - 1e-4)) ? 0.0 : w;
         }
-        area = total > 0.0 ? weighted / total : 1.0;
+        uint first = uint(lights.punctual.x + 0.5);
+        uint end = first + uint(lights.punctual.y + 0.5);
+        if (end > first) {
+            // The samples' sums as estimates of the triangles' light, to add the exact rest to.
+            float scale = areaShare / float(count);
+            total *= scale;
+            weighted *= scale;
+        }
+        for (uint i = first; i < end; ++i) {
+            LightSample l = samplePunctualLight(GLINT_LOCAL_LIGHT(i), s.position, 1.0);
+            float w = l.valid ? luminance(l.radiance) * max(dot(l.direction, s.normal), 0.0) : 0.0;
+            if (w <= 0.0)
+                continue;
+            total += w;
+            weighted += occluded(s, l.direction, l.distance * (1.0 - 1e-4)) ? 0.0 : w;
+        }
+        local = total > 0.0 ? weighted / total : 1.0;
     }
-    imageStore(raw, pixel, vec4(sun, area, 0.0, 1.0));
+    imageStore(raw, pixel, vec4(sun, local, 0.0, 1.0));
 }

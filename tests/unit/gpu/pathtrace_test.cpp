@@ -88,5 +88,7 @@ TEST_P(PathTraceAgreement, GpuPathTracerMatchesTheReferenceByTheWelchTest) {
     }
 }
 
+// lamps.json: lit by punctual lights alone (spot, point, directional).
 INSTANTIATE_TEST_SUITE_P(Scenes, PathTraceAgreement,
-                         ::testing::Values("cornell", "glass", "shiny"));
+                         ::testing::Values("cornell", "glass", "shiny",
+                                           GLINT_SOURCE_DIR "/scenes/lamps.json"));

@@ -1,9 +1,14 @@
 // The reference path tracer against closed forms from the literature, each within its own
 // statistical error (the per-pixel sample variance it reports).
 #include "../accel/test_geometry.hpp"
+#include "../scene/gltf_documents.hpp"
 #include "reference/path_tracer.hpp"
+#include "scene/shapes.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
+#include <numbers>
+#include <string>
 
 using namespace glint;
 
@@ -116,4 +121,135 @@ TEST(ReferenceClosedForm, IrradianceFromASphericalLight) {
                                       2.0f * std::numbers::pi_v<float> / 96.0f);
     const double expected = albedo * le.x * (r / d) * (r / d) * polygon;
     expectWithinError(renderWindow(s, 8, 4096, 4), glm::dvec3(expected), "sphere light");
+}
+
+namespace {
+
+// A diffuse plane y = 0 of albedo `albedo` lit by `light` alone, seen straight down at (x, 0, 0)
+// through a narrow field of view.
+Estimate planeRadianceUnder(const scene::PunctualLight& light, float x, float albedo) {
+    scene::Scene s = uniformEnvironment(glm::vec3(0.0f));
+    s.meshes = {groundGrid(2, 100.0f)};
+    s.materials = {diffuse(glm::vec3(albedo))};
+    s.instances = {{0, glm::mat4(1.0f)}};
+    s.lights = {light};
+    s.camera.position = {x, 0.5f, 0.0f};
+    s.camera.target = {x, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 1.0f;
+    return renderWindow(s, 8, 1024, 4);
+}
+
+scene::PunctualLight lightAbove(scene::LightKind kind, float height, glm::vec3 intensity) {
+    scene::PunctualLight light;
+    light.kind = kind;
+    light.position = {0.0f, height, 0.0f};
+    light.direction = {0.0f, -1.0f, 0.0f};
+    light.intensity = intensity;
+    return light;
+}
+
+} // namespace
+
+TEST(ReferenceClosedForm, PointLightGivesIntensityOverDistanceSquaredTimesCosine) {
+    // At (x, 0, 0) below a point light at height h: E = I cos / d^2 = I h / d^3, and a diffuse
+    // plane of albedo a has radiance a E / pi.
+    const float h = 1.5f, albedo = 0.6f;
+    const glm::vec3 intensity(4.0f, 2.0f, 1.0f);
+    for (const float x : {0.0f, 1.0f, 2.5f}) {
+        const float d = std::sqrt(x * x + h * h);
+        const glm::vec3 expected = albedo / std::numbers::pi_v<float> * intensity * h / (d * d * d);
+        expectWithinError(
+            planeRadianceUnder(lightAbove(scene::LightKind::Point, h, intensity), x, albedo),
+            glm::dvec3(expected), ("point light, x = " + std::to_string(x)).c_str());
+    }
+}
+
+TEST(ReferenceClosedForm, PointLightRangeWindowsTheFalloffToZero) {
+    // glTF's window: the inverse square times clamp(1 - (d / range)^4, 0, 1).
+    const float h = 1.0f, range = 2.0f, albedo = 0.5f;
+    scene::PunctualLight light = lightAbove(scene::LightKind::Point, h, glm::vec3(3.0f));
+    light.range = range;
+    for (const float x : {0.0f, 1.5f}) {
+        const float d = std::sqrt(x * x + h * h);
+        const float window = 1.0f - std::pow(d / range, 4.0f);
+        const float expected = albedo / std::numbers::pi_v<float> * 3.0f * h / (d * d * d) * window;
+        expectWithinError(planeRadianceUnder(light, x, albedo), glm::dvec3(expected),
+                          ("ranged point light, x = " + std::to_string(x)).c_str());
+    }
+    // Beyond the range nothing arrives.
+    const Estimate beyond = planeRadianceUnder(light, 2.0f, albedo);
+    EXPECT_EQ(beyond.mean, glm::dvec3(0.0));
+}
+
+TEST(ReferenceClosedForm, SpotLightIsFullInsideItsInnerConeAndFadesToZeroAtTheOuter) {
+    // Spot pointing down from height 1, cones of 20 and 30 degrees: inside 20 the point light's
+    // irradiance, beyond 30 none, between them times t^2 with t = (cos - cos30) / (cos20 - cos30).
+    const float h = 1.0f, albedo = 0.5f;
+    scene::PunctualLight light = lightAbove(scene::LightKind::Spot, h, glm::vec3(2.0f));
+    light.innerConeDegrees = 20.0f;
+    light.outerConeDegrees = 30.0f;
+    const float cosInner = std::cos(glm::radians(20.0f)), cosOuter = std::cos(glm::radians(30.0f));
+    for (const float degrees : {10.0f, 25.0f, 40.0f}) {
+        const float angle = glm::radians(degrees), x = h * std::tan(angle);
+        const float c = std::cos(angle), d = h / c;
+        const float t = std::clamp((c - cosOuter) / (cosInner - cosOuter), 0.0f, 1.0f);
+        const float expected = albedo / std::numbers::pi_v<float> * 2.0f * c / (d * d) * t * t;
+        const Estimate e = planeRadianceUnder(light, x, albedo);
+        if (degrees > 30.0f)
+            EXPECT_EQ(e.mean, glm::dvec3(0.0)) << "outside the outer cone";
+        else
+            expectWithinError(e, glm::dvec3(expected),
+                              ("spot at " + std::to_string(degrees) + " degrees").c_str());
+    }
+}
+
+TEST(ReferenceClosedForm, DirectionalLightFollowsTheCosineLawEverywhere) {
+    const float albedo = 0.8f;
+    scene::PunctualLight light;
+    light.kind = scene::LightKind::Directional;
+    light.direction = glm::normalize(glm::vec3(-std::sqrt(3.0f), -1.0f, 0.0f)); // 60 degrees
+    light.intensity = glm::vec3(1.0f, 2.0f, 3.0f);
+    const glm::vec3 expected = albedo / std::numbers::pi_v<float> * light.intensity * 0.5f;
+    for (const float x : {0.0f, 7.0f})
+        expectWithinError(planeRadianceUnder(light, x, albedo), glm::dvec3(expected),
+                          ("directional light, x = " + std::to_string(x)).c_str());
+}
+
+TEST(ReferenceClosedForm, AGltfGlassSlabPassesItsFresnelAndBeerLambertShare) {
+    // A smooth slab of KHR_materials_transmission glass (ior 1.5, KHR_materials_volume keeping
+    // `colour` over the slab's thickness) over a diffuse emitter, seen straight down in a black
+    // world. Each face reflects R = ((n - 1) / (n + 1))^2 at normal incidence; with the
+    // interreflections inside, the slab passes T = (1 - R)^2 t / (1 - R^2 t^2), t = colour.
+    const float thickness = 0.2f, ior = 1.5f;
+    const glm::vec3 colour(0.5f, 0.8f, 1.0f), emission(2.0f);
+    const nlohmann::json material = {
+        {"pbrMetallicRoughness", {{"roughnessFactor", 0.0}}},
+        {"extensions",
+         {{"KHR_materials_transmission", {{"transmissionFactor", 1.0}}},
+          {"KHR_materials_ior", {{"ior", ior}}},
+          {"KHR_materials_volume",
+           {{"thicknessFactor", thickness},
+            {"attenuationDistance", thickness},
+            {"attenuationColor", {colour.x, colour.y, colour.z}}}}}}};
+    scene::Scene s = scene::testing::importDocument(
+        scene::testing::meshDocument(scene::makeBox({4.0f, thickness, 4.0f}), material));
+    ASSERT_EQ(s.materials[0].layers.back().kind, scene::LayerKind::Dielectric);
+    s.instances[0].transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    s.environment = uniformEnvironment(glm::vec3(0.0f)).environment;
+    s.meshes.push_back(groundGrid(2, 100.0f));
+    s.materials.push_back(diffuse(glm::vec3(0.0f), emission));
+    s.meshes.back().material = 1;
+    s.instances.push_back({1, glm::mat4(1.0f)});
+    s.camera.position = {0.0f, 2.0f, 0.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 1.0f;
+    const float r = std::pow((ior - 1.0f) / (ior + 1.0f), 2.0f);
+    glm::dvec3 expected;
+    for (int c = 0; c < 3; ++c) {
+        const double t = colour[c];
+        expected[c] = emission[c] * (1.0 - r) * (1.0 - r) * t / (1.0 - r * r * t * t);
+    }
+    expectWithinError(renderWindow(s, 8, 1024, 4), expected, "glass slab");
 }

@@ -5,6 +5,8 @@ add_executable(scene_tests
   content_hash_test.cpp
   motion_test.cpp
   gltf_import_test.cpp
+  gltf_lights_test.cpp
+  gltf_material_test.cpp
   scene_file_test.cpp
   shapes_test.cpp)
 target_compile_definitions(scene_tests PRIVATE GLINT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

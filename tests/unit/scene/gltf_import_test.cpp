@@ -1,3 +1,4 @@
+#include "gltf_documents.hpp"
 #include "scene/gltf_import.hpp"
 #include "scene/loader.hpp"
 #include "scene/scene_file.hpp"
@@ -17,9 +18,13 @@ namespace {
 
 using nlohmann::json;
 using testing::assimpModels;
+using testing::base64;
 using testing::expectInputError;
 using testing::expectNear;
 using testing::expectValidScene;
+using testing::importDocument;
+using testing::importWithViewing;
+using testing::stripDocument;
 
 struct BrokenFile {
     const char* path; // under /usr/share/assimp/models
@@ -50,7 +55,7 @@ const BrokenFile brokenFiles[] = {
     {"glTF2/draco/2CylinderEngine.gltf", "'KHR_draco_mesh_compression' is not supported"},
     {"glTF2/BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "'KHR_technique_webgl' is not"},
     {"glTF2/issue_3269/texcoord_crash.gltf", "the primitive has no TEXCOORD_0"},
-    {"glTF2/BoxTexcoords-glTF/boxTexcoords.gltf", "TEXCOORD_1 is not supported"},
+    {"glTF2/BoxTexcoords-glTF/boxTexcoords.gltf", "reads other texture coordinates than"},
     {"glTF/IncorrectVertexArrays/Cube_v1.gltf", "do not form whole triangles"},
     {"glTF/BoxTextured-glTF-Binary/BoxTextured.glb", "container version 1 is not supported"},
 };
@@ -146,46 +151,6 @@ TEST(GltfImport, DirectlyOpenedFilesAreFramedByTheCamera) {
     EXPECT_EQ(scene.materials[0].textures.baseColor, 0);
 }
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-    static constexpr char alphabet[] =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string text;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::uint32_t chunk = std::uint32_t{bytes[i]} << 16 |
-                                    (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) |
-                                    (i + 2 < bytes.size() ? bytes[i + 2] : 0);
-        for (std::size_t k = 0; k < 4; ++k)
-            text += i + k <= bytes.size() + (k == 0) ? alphabet[(chunk >> (18 - 6 * k)) & 63] : '=';
-    }
-    return text;
-}
-
-// One triangle strip of four vertices (two triangles) without normals, in an embedded buffer.
-json stripDocument() {
-    const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
-    std::vector<std::uint8_t> bytes(sizeof positions);
-    std::memcpy(bytes.data(), positions, sizeof positions);
-    return {
-        {"asset", {{"version", "2.0"}}},
-        {"scene", 0},
-        {"scenes", {{{"nodes", {0}}}}},
-        {"nodes", {{{"mesh", 0}, {"translation", {5, 0, 0}}, {"scale", {2, 2, 2}}}}},
-        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"mode", 5}}}}}}},
-        {"accessors",
-         {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}}}},
-        {"bufferViews", {{{"buffer", 0}, {"byteLength", bytes.size()}}}},
-        {"buffers",
-         {{{"byteLength", bytes.size()},
-           {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
-    };
-}
-
-Scene importDocument(const json& document) {
-    const std::string text = document.dump();
-    return importGltf({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
-                      "memory.gltf");
-}
-
 TEST(GltfImport, StripsBecomeTrianglesWithFlatNormalsAndNodeTransforms) {
     const Scene scene = importDocument(stripDocument());
     expectValidScene(scene);
@@ -208,12 +173,6 @@ json withCameras(json document, const json& cameras, const json& nodes) {
         document["scenes"][0]["nodes"].push_back(document["nodes"].size() - 1);
     }
     return document;
-}
-
-GltfScene importWithViewing(const json& document) {
-    const std::string text = document.dump();
-    return importGltfScene({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
-                           "memory.gltf");
 }
 
 json perspective(double yfov) {

@@ -78,7 +78,7 @@ TEST_F(SceneFileTest, ValidSceneLoads) {
 }
 
 TEST_F(SceneFileTest, UnknownKeysAreNamedWithTheAllowedOnes) {
-    expectError([](json& s) { s["lights"] = json::array(); }, "top level", "unknown key 'lights'");
+    expectError([](json& s) { s["fog"] = json::array(); }, "top level", "unknown key 'fog'");
     expectError([](json& s) { s["materials"][1]["layers"][0]["rougness"] = 0.3; },
                 "materials[1].layers[0]", "unknown key 'rougness' (allowed: kind, roughness");
     // Keys of one layer kind are unknown in another.
@@ -223,6 +223,10 @@ TEST(SceneFiles, ShippedScenesLoad) {
         testing::expectValidScene(scene);
         EXPECT_TRUE(scene.sun.has_value()) << name;
     }
+    const Scene lamps = loadScene((testing::sceneDirectory / "lamps.json").string());
+    testing::expectValidScene(lamps);
+    EXPECT_FALSE(lamps.sun.has_value()) << "lamps.json is lit by its punctual lights alone";
+    EXPECT_EQ(lamps.lights.size(), 3u);
 }
 
 } // namespace
