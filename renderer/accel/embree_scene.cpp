@@ -28,9 +28,25 @@ constexpr std::size_t kGrain = 1024; // rays per task: amortises scheduling, kee
 
 } // namespace
 
-EmbreeScene::EmbreeScene(const WorldTriangles& triangles)
+// Embree calls this for every candidate hit of a filtered geometry; rejected hits are skipped
+// as if the triangle were not there (closest and any hit alike).
+void EmbreeScene::filterHits(const RTCFilterFunctionNArguments* arguments) {
+    const auto* self = static_cast<const EmbreeScene*>(arguments->geometryUserPtr);
+    for (unsigned i = 0; i < arguments->N; ++i) {
+        if (arguments->valid[i] != -1)
+            continue;
+        const glm::vec2 barycentrics(RTCHitN_u(arguments->hit, arguments->N, i),
+                                     RTCHitN_v(arguments->hit, arguments->N, i));
+        if (!self->filter_(RTCHitN_geomID(arguments->hit, arguments->N, i),
+                           RTCHitN_primID(arguments->hit, arguments->N, i), barycentrics))
+            arguments->valid[i] = 0;
+    }
+}
+
+EmbreeScene::EmbreeScene(const WorldTriangles& triangles, SurfaceFilter filter)
     : device_(rtcNewDevice(nullptr))
-    , scene_(nullptr) {
+    , scene_(nullptr)
+    , filter_(std::move(filter)) {
     if (!device_)
         throw std::runtime_error("Embree: rtcNewDevice failed");
     scene_ = rtcNewScene(device_);
@@ -56,6 +72,11 @@ EmbreeScene::EmbreeScene(const WorldTriangles& triangles)
                 vertices[3 * v] = p.x, vertices[3 * v + 1] = p.y, vertices[3 * v + 2] = p.z;
                 indices[v] = static_cast<unsigned>(v);
             }
+        if (filter_) {
+            rtcSetGeometryUserData(geometry, this);
+            rtcSetGeometryIntersectFilterFunction(geometry, filterHits);
+            rtcSetGeometryOccludedFilterFunction(geometry, filterHits);
+        }
         rtcCommitGeometry(geometry);
         rtcAttachGeometryByID(scene_, geometry, instance);
         rtcReleaseGeometry(geometry);

@@ -7,13 +7,19 @@
 #include "shading/ray.glsl"
 
 #include <embree3/rtcore.h>
+#include <functional>
 #include <span>
 
 namespace glint::accel {
 
+// Whether a hit on `primitive` of `instance` at `barycentrics` (weights of corners 1 and 2)
+// counts: alpha masks (shading/alpha_mask.glsl); empty, every hit counts.
+using SurfaceFilter =
+    std::function<bool(std::uint32_t instance, std::uint32_t primitive, glm::vec2 barycentrics)>;
+
 class EmbreeScene {
 public:
-    explicit EmbreeScene(const WorldTriangles& triangles);
+    explicit EmbreeScene(const WorldTriangles& triangles, SurfaceFilter filter = {});
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -26,8 +32,11 @@ public:
     void occludedAll(std::span<const shading::Ray> rays, std::span<std::uint8_t> occluded) const;
 
 private:
+    static void filterHits(const RTCFilterFunctionNArguments* arguments);
+
     RTCDevice device_;
     RTCScene scene_;
+    SurfaceFilter filter_;
 };
 
 } // namespace glint::accel

@@ -6,8 +6,6 @@
 #ifndef GLINT_PIPELINE_GPU_SCENE_BINDINGS_GLSL
 #define GLINT_PIPELINE_GPU_SCENE_BINDINGS_GLSL
 
-#define GLINT_BVH_BINDING GLINT_SCENE_BINDING
-#include "accel/bvh_bindings.glsl"
 #include "shading/material.glsl"
 #include "shading/scene_layout.glsl"
 
@@ -24,6 +22,25 @@ layout(binding = GLINT_SCENE_BINDING + 10, std430) readonly buffer SceneLightDat
 // previous frame (identity for a static instance).
 layout(binding = GLINT_SCENE_BINDING + 11, std430) readonly buffer SceneInstanceMotion { mat4 sceneToPreviousFrame[]; };
 layout(binding = GLINT_SCENE_BINDING + 12, std430) buffer SceneRayCounters { uint sceneRayCounters[4]; };
+
+#define GLINT_SCENE_PARAMS
+#define GLINT_SCENE_ARGS
+#define GLINT_INSTANCE_FIRST_TRIANGLE(i) sceneInstanceFirst[i]
+#define GLINT_TRIANGLE(i) sceneTriangles[i]
+#define GLINT_MATERIAL(i) sceneMaterials[i]
+#define GLINT_MATERIAL_TEXTURES(i) sceneMaterialTextures[i]
+#define GLINT_TEXTURE_INFO(i) sceneTextures[i]
+#define GLINT_TEXEL(i) sceneTexels[i]
+#define GLINT_LIGHTS() sceneLights
+#define GLINT_LOCAL_LIGHT(i) sceneLocalLights[i]
+
+// The traversal skips hits where an alpha mask leaves no surface.
+#include "shading/alpha_mask.glsl"
+#define GLINT_SURFACE_PRESENT(id, barycentrics)                                                    \
+    surfacePresent(sceneInstanceFirst[(id).x] + (id).y, barycentrics)
+#define GLINT_SCENE_HAS_ALPHA_MASKS (sceneLights.scene.x != 0.0)
+#define GLINT_BVH_BINDING GLINT_SCENE_BINDING
+#include "accel/bvh_bindings.glsl"
 
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
@@ -56,17 +73,7 @@ bool countedTraceAny(Ray ray) {
     return hit.instance != kNoHit;
 }
 
-#define GLINT_SCENE_PARAMS
-#define GLINT_SCENE_ARGS
 #define GLINT_TRACE_CLOSEST(ray) countedTraceClosest(ray)
 #define GLINT_TRACE_ANY(ray) countedTraceAny(ray)
-#define GLINT_INSTANCE_FIRST_TRIANGLE(i) sceneInstanceFirst[i]
-#define GLINT_TRIANGLE(i) sceneTriangles[i]
-#define GLINT_MATERIAL(i) sceneMaterials[i]
-#define GLINT_MATERIAL_TEXTURES(i) sceneMaterialTextures[i]
-#define GLINT_TEXTURE_INFO(i) sceneTextures[i]
-#define GLINT_TEXEL(i) sceneTexels[i]
-#define GLINT_LIGHTS() sceneLights
-#define GLINT_LOCAL_LIGHT(i) sceneLocalLights[i]
 
 #endif

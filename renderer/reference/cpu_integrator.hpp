@@ -23,6 +23,7 @@ struct CpuSceneView {
 #define GLINT_TEXEL(i) scene.data->texels[i]
 #define GLINT_LIGHTS() scene.data->lights
 #define GLINT_LOCAL_LIGHT(i) scene.data->localLights[i]
+#include "shading/alpha_mask.glsl"
 #include "shading/path_tracer.glsl"
 #undef GLINT_SCENE_PARAMS
 #undef GLINT_SCENE_ARGS

@@ -9,17 +9,16 @@
 
 namespace glint::reference {
 
+// Embree skips the holes of alpha masks by the shared test (shading/alpha_mask.glsl).
 struct RenderScene {
     const scene::Scene& scene;
     accel::WorldTriangles triangles;
-    std::unique_ptr<accel::EmbreeScene> embree;
     shading::SceneData data;
+    std::unique_ptr<accel::EmbreeScene> embree;
 
-    explicit RenderScene(const scene::Scene& source)
-        : scene(source)
-        , triangles(accel::flattenTriangles(source))
-        , embree(std::make_unique<accel::EmbreeScene>(triangles))
-        , data(shading::buildSceneData(source, triangles)) {}
+    explicit RenderScene(const scene::Scene& source);
+    RenderScene(const RenderScene&) = delete; // the filter holds `this`
+    RenderScene& operator=(const RenderScene&) = delete;
 };
 
 } // namespace glint::reference

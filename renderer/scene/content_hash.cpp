@@ -49,6 +49,8 @@ void add(ContentHasher& hasher, const Material& material) {
     const MaterialTextures& t = material.textures;
     hasher.add(t.baseColor).add(t.roughness).add(t.metalness).add(t.normal).add(t.normalScale);
     hasher.add(material.doubleSided);
+    if (material.masked()) // only then: unmasked materials keep their hashes
+        hasher.add(material.alphaCutoff).add(material.alpha);
 }
 
 void add(ContentHasher& hasher, const Camera& camera) {

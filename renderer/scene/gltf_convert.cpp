@@ -384,6 +384,18 @@ private:
         Material material;
         material.name = source.name;
         material.doubleSided = source.doubleSided;
+        // BLEND is alpha-tested too, at glTF's default cutoff: glint has no partly present
+        // surfaces (the scenes/README.md notes the difference).
+        if (source.alphaMode == "MASK" || source.alphaMode == "BLEND") {
+            const double cutoff = source.alphaMode == "MASK" ? source.alphaCutoff : 0.5;
+            if (!(cutoff >= 0.0 && cutoff <= 1.0))
+                errors_.fail(path + ".alphaCutoff", "must be in [0, 1]");
+            material.alphaCutoff = static_cast<float>(cutoff);
+            material.alpha = unit(pbr.baseColorFactor[3]);
+        } else if (source.alphaMode != "OPAQUE") {
+            errors_.fail(path + ".alphaMode",
+                         "unknown alpha mode '" + source.alphaMode + "' (OPAQUE, MASK, BLEND are)");
+        }
         const float roughness = unit(pbr.roughnessFactor);
         if (const auto clearcoat = source.extensions.find("KHR_materials_clearcoat");
             clearcoat != source.extensions.end()) {

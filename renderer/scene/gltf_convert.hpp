@@ -27,8 +27,9 @@
 // Animations: the first animation's node channels (gltf_animation.hpp). Lights:
 // KHR_lights_punctual's point, spot and directional lights (gltf_lights.hpp); a light on an
 // animated node is an error.
-// Not carried over: alpha (surfaces are opaque), occlusion and emissive textures, samplers
-// (textures repeat), clearcoat textures, skins, morph targets.
+// Alpha: MASK (and BLEND, at cutoff 0.5) become alpha masks (Material::alphaCutoff).
+// Not carried over: occlusion and emissive textures, samplers (textures repeat), clearcoat
+// textures, skins, morph targets.
 
 #include "scene/scene.hpp"
 

@@ -87,6 +87,12 @@ struct Material {
     glm::vec3 emission{0.0f};          // emitted radiance; > 0 makes the mesh an area light
     MaterialTextures textures;
     bool doubleSided = true;
+    // Alpha mask (glTF's alphaMode MASK): where `alpha` times the base colour texture's alpha is
+    // below the cutoff there is no surface, for every ray and raster pass alike. 0: opaque.
+    float alphaCutoff = 0.0f;
+    float alpha = 1.0f;
+
+    bool masked() const { return alphaCutoff > 0.0f; }
 };
 
 struct CameraKey {

@@ -188,6 +188,8 @@ private:
                 "the last layer must be a base (conductor, diffuse or dielectric), not a coat");
         material.emission = object.vec3("emission", 0.0f, noLimit, glm::vec3(0.0f));
         material.doubleSided = object.boolean("double_sided", true);
+        material.alphaCutoff = object.number("alpha_cutoff", 0.0f, 1.0f, 0.0f);
+        material.alpha = object.number("alpha", 0.0f, 1.0f, 1.0f);
         if (const auto textures = object.optional("textures"))
             material.textures = readMaterialTextures(*textures);
         object.finish();

@@ -94,6 +94,10 @@ Json materialJson(const Material& material, const std::string& name,
                  {"layers", layers},
                  {"emission", vec(material.emission)},
                  {"double_sided", material.doubleSided}};
+    if (material.masked()) {
+        json["alpha_cutoff"] = material.alphaCutoff;
+        json["alpha"] = material.alpha;
+    }
     const MaterialTextures& t = material.textures;
     Json textures = {{"normal_scale", t.normalScale}};
     for (const auto& [key, index] : {std::pair{"base_color", t.baseColor},

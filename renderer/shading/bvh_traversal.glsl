@@ -13,6 +13,15 @@
 #include "shading/bvh_layout.glsl"
 #include "shading/ray.glsl"
 
+// GLINT_SURFACE_PRESENT(id, barycentrics): whether a hit on the triangle with BVH id `id`
+// (instance, primitive) counts, and GLINT_SCENE_HAS_ALPHA_MASKS, the same for every ray,
+// whether any might not; an includer with the scene's materials provides the alpha mask test
+// (gpu_scene_bindings.glsl), the BVH alone counts every hit.
+#ifndef GLINT_SURFACE_PRESENT
+#define GLINT_SURFACE_PRESENT(id, barycentrics) true
+#define GLINT_SCENE_HAS_ALPHA_MASKS false
+#endif
+
 GLINT_SHADING_BEGIN
 
 // Per-ray constants of the watertight test (Woop, Benthin and Wald, JCGT 2013): the axis of
@@ -93,7 +102,7 @@ GLINT_FN void sortPair(INOUT(float) da, INOUT(uint) ca, INOUT(float) db, INOUT(u
     }
 }
 
-GLINT_FN Hit traverseBvh(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
+GLINT_FN Hit traverseBvhOnce(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
     Hit hit;
     hit.t = ray.tMax;
     hit.instance = kNoHit;
@@ -181,6 +190,33 @@ GLINT_FN Hit traverseBvh(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
     } else {
         hit.t = ray.tMax;
     }
+    return hit;
+}
+
+// With alpha masks: the nearest hit on a present surface, found by tracing again beyond each
+// hole (an any-hit query too, since the first hit found need not be the nearest). The test
+// stays out of the traversal loop, which costs llvmpipe a third of its speed when it is inside
+// even if it never runs.
+const uint kMaxAlphaHoles = 64u;
+
+GLINT_FN Hit traverseBvh(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
+    // One traversal in the loop, not two copies: inlined twice it slows llvmpipe down as much.
+    bool masks = GLINT_SCENE_HAS_ALPHA_MASKS;
+    Ray beyond = ray;
+    uint nodesVisited = 0u;
+    Hit hit;
+    for (uint hole = 0u; hole <= kMaxAlphaHoles; ++hole) {
+        hit = traverseBvhOnce(GLINT_BVH_ARGS beyond, anyHit && !masks);
+        nodesVisited += hit.nodesVisited;
+        if (!masks || hit.instance == kNoHit ||
+            GLINT_SURFACE_PRESENT(uvec2(hit.instance, hit.primitive), hit.barycentrics))
+            break;
+        beyond.tMin = hit.t;
+        hit.instance = kNoHit; // a ray through more holes than that ends as a miss
+        hit.primitive = kNoHit;
+        hit.t = ray.tMax;
+    }
+    hit.nodesVisited = nodesVisited;
     return hit;
 }
 

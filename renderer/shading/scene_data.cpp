@@ -3,6 +3,7 @@
 #include "shading/color.glsl"
 #include "shading/material_from_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,7 +11,7 @@ namespace glint::shading {
 
 static_assert(sizeof(TriangleData) == 160 && sizeof(MaterialTextures) == 32 &&
                   sizeof(TextureInfo) == 16 && sizeof(LocalLight) == 64 &&
-                  sizeof(SceneLights) == 128,
+                  sizeof(SceneLights) == 144,
               "must match the std430 layouts of scene_layout.glsl");
 
 namespace {
@@ -55,7 +56,8 @@ void addMaterialsAndTextures(const scene::Scene& scene, SceneData& data) {
         const scene::MaterialTextures& t = material.textures;
         data.materialTextures.push_back(
             {glm::ivec4(t.baseColor, t.roughness, t.metalness, t.normal),
-             glm::vec4(t.normalScale, material.doubleSided ? 1.0f : 0.0f, 0.0f, 0.0f)});
+             glm::vec4(t.normalScale, material.doubleSided ? 1.0f : 0.0f, material.alphaCutoff,
+                       material.alpha)});
     }
     for (const scene::TextureImage& texture : scene.textures) {
         data.textures.push_back({glm::uvec4(static_cast<std::uint32_t>(data.texels.size()),
@@ -168,6 +170,10 @@ SceneData buildSceneData(const scene::Scene& scene, const accel::WorldTriangles&
     const glm::vec4 punctual = data.lights.punctual;
     data.lights = makeLights(scene, data.localLights.size());
     data.lights.punctual = punctual;
+    data.lights.scene.x = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                      [](const scene::Material& m) { return m.masked(); })
+                              ? 1.0f
+                              : 0.0f;
     if (data.localLights.empty()) // keeps the GPU buffer non-empty; never chosen (count 0)
         data.localLights.push_back(
             {glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)});

@@ -24,7 +24,8 @@ struct TriangleData {
 
 struct MaterialTextures {
     ivec4 textures; // baseColor, roughness, metalness, normal: texture index or -1
-    vec4 options;   // x: normal scale, y: 1 if double sided
+    vec4 options;   // x: normal scale, y: 1 if double sided, z: alpha cutoff (0: opaque),
+                    // w: alpha factor
 };
 
 struct TextureInfo {
@@ -58,6 +59,7 @@ struct SceneLights {
     vec4 skyHorizon;
     vec4 skyGround;
     vec4 punctual; // x: index of the first punctual light among the local lights, y: their count
+    vec4 scene;    // x: 1 if any material has an alpha mask (the traversal's switch)
 };
 
 GLINT_SHADING_END

@@ -1,7 +1,7 @@
 #pragma once
 // Procedural geometry for tracer tests: tessellated spheres (closed meshes with shared edges, so
 // a leak through an edge shows up), a ground grid, and a soup of random thin triangles, spread
-// over several instances with transforms.
+// over several instances with transforms; an alpha-masked quad over a floor.
 
 #include "scene/scene.hpp"
 
@@ -79,4 +79,37 @@ inline glint::scene::Scene tracerTestScene() {
     scene.camera.position = {0.0f, 3.0f, 9.0f};
     scene.camera.target = {0.0f, 0.5f, 0.0f};
     return scene;
+}
+
+// A 2 m black square at height 1 over a floor of albedo 0.8 (y = 0), alpha-masked by a 4 x 1
+// texture whose left two texels are transparent: the holes cover x < -0.25 (u = (x + 1) / 2
+// below 0.375, where the bilinear lookup reads only transparent texels), the surface x > 0.25.
+// Lit by a directional light of irradiance 2 straight down, in a black world: the floor is
+// 0.8 / pi * 2 where lit, and being black the quad bounces no light.
+inline glint::scene::Scene maskedQuadOverFloor() {
+    using namespace glint::scene;
+    Scene s;
+    s.environment.kind = EnvironmentKind::Constant;
+    s.environment.constant = glm::vec3(0.0f);
+    Mesh quad = groundGrid(1, 2.0f);
+    for (const glm::vec3& p : quad.positions)
+        quad.uvs.emplace_back((p.x + 1.0f) / 2.0f, (p.z + 1.0f) / 2.0f);
+    quad.material = 1;
+    s.meshes = {groundGrid(2, 100.0f), quad};
+    s.materials.resize(2);
+    for (Material& m : s.materials)
+        m.layers = {MaterialLayer{}};
+    s.materials[0].layers[0].albedo = glm::vec3(0.8f);
+    s.materials[1].layers[0].albedo = glm::vec3(0.0f);
+    s.materials[1].alphaCutoff = 0.5f;
+    s.materials[1].textures.baseColor = 0;
+    s.textures = {{"mask", 4, 1, 4, false, {1, 1, 1, 0, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1}}};
+    s.instances = {{0, glm::mat4(1.0f)},
+                   {1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f))}};
+    PunctualLight sun;
+    sun.kind = LightKind::Directional;
+    sun.direction = {0.0f, -1.0f, 0.0f};
+    sun.intensity = glm::vec3(2.0f);
+    s.lights = {sun};
+    return s;
 }

@@ -1,6 +1,7 @@
 // Punctual lights in the hybrid frame against their closed forms: a Lambertian plane under one
 // point, spot or directional light has radiance albedo / pi times the light's irradiance at
-// every pixel, and a blocker casts its shadow through the shadows pass.
+// every pixel, a blocker casts its shadow through the shadows pass, and an alpha-masked quad
+// shadows and hides the floor only where its surface is.
 #include "../accel/test_geometry.hpp"
 #include "gpu_test_fixture.hpp"
 #include "hybrid_render.hpp"
@@ -161,4 +162,31 @@ TEST_F(GpuTest, APunctualLightCastsShadowsThroughTheShadowsPass) {
     }
     EXPECT_GT(umbra, 20);
     EXPECT_GT(open, 200);
+}
+
+TEST_F(GpuTest, AnAlphaMaskedQuadHidesAndShadowsTheFloorOnlyWhereItsSurfaceIs) {
+    // Looking down at the quad: through its holes the raster G-buffer sees the floor, and the
+    // floor's shadow rays pass the holes; its surface is black.
+    scene::Scene s = maskedQuadOverFloor();
+    s.camera.position = {0.0f, 3.0f, 0.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 30.0f; // the view stays on the quad: |x|, |z| < 0.81 m
+    const image::Image image =
+        renderHybrid(gpu(), s, kLitPlaneExtent, {"taa=0", "shadows.denoise=0"}, 1)
+            .hdr.withChannels({"R", "G", "B"});
+    const std::vector<glm::vec3> floor = planePoints(s, kLitPlaneExtent);
+    const float lit = 0.8f / std::numbers::pi_v<float> * 2.0f;
+    int holes = 0, surface = 0;
+    for (std::size_t p = 0; p < floor.size(); ++p) {
+        if (floor[p].x < -0.35f) {
+            ++holes;
+            EXPECT_NEAR(image.pixels[p * 3], lit, 0.01f * lit) << "hole pixel " << p;
+        } else if (floor[p].x > 0.35f) {
+            ++surface;
+            EXPECT_EQ(image.pixels[p * 3], 0.0f) << "surface pixel " << p;
+        }
+    }
+    EXPECT_GT(holes, 20);
+    EXPECT_GT(surface, 20);
 }

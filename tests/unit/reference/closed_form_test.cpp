@@ -253,3 +253,24 @@ TEST(ReferenceClosedForm, AGltfGlassSlabPassesItsFresnelAndBeerLambertShare) {
     }
     expectWithinError(renderWindow(s, 8, 1024, 4), expected, "glass slab");
 }
+
+TEST(ReferenceClosedForm, AnAlphaMaskedQuadShadowsTheFloorOnlyWhereItsSurfaceIs) {
+    scene::Scene s = maskedQuadOverFloor();
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 1.0f;
+    // From between the quad and the floor: the floor below a hole is lit (albedo / pi * E),
+    // below the surface shadowed. From above: through the hole the lit floor, on the surface
+    // the black quad itself.
+    for (const float height : {0.5f, 3.0f})
+        for (const float x : {-0.6f, 0.6f}) {
+            s.camera.position = {x, height, 0.0f};
+            s.camera.target = {x, 0.0f, 0.0f};
+            const Estimate e = renderWindow(s, 8, 256, 4);
+            const std::string where =
+                "x = " + std::to_string(x) + " from " + std::to_string(height) + " m";
+            if (x < 0.0f)
+                expectWithinError(e, glm::dvec3(0.8 / std::numbers::pi * 2.0), where.c_str());
+            else
+                EXPECT_EQ(e.mean, glm::dvec3(0.0)) << where;
+        }
+}

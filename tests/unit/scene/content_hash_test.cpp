@@ -146,6 +146,23 @@ TEST(ContentHash, EveryKindOfInputChangesIt) {
         {"constant colour",
          [](Scene& s) { s.environment.constant.x = nudged(s.environment.constant.x); }},
         {"extra instance", [](Scene& s) { s.instances.push_back(s.instances[0]); }},
+        {"alpha mask", [](Scene& s) { s.materials[0].alphaCutoff = 0.5f; }},
+        {"alpha mask and alpha",
+         [](Scene& s) {
+             s.materials[0].alphaCutoff = 0.5f;
+             s.materials[0].alpha = 0.75f;
+         }},
+        {"point light", [](Scene& s) { s.lights.push_back(PunctualLight{}); }},
+        {"point light intensity",
+         [](Scene& s) {
+             s.lights.push_back(PunctualLight{});
+             s.lights[0].intensity.y = 2.0f;
+         }},
+        {"spot light",
+         [](Scene& s) {
+             s.lights.push_back(PunctualLight{});
+             s.lights[0].kind = LightKind::Spot;
+         }},
     };
     std::set<std::uint64_t> seen = {contentHash(base)};
     for (const auto& [what, change] : changes) {

@@ -1,7 +1,9 @@
 // glTF materials: texture coordinates (a second set, KHR_texture_transform, applied to the
-// mesh's coordinates; the named error when a material's textures disagree) and transmission
-// (KHR_materials_transmission, _ior, _volume onto the Dielectric base).
+// mesh's coordinates; the named error when a material's textures disagree), transmission
+// (KHR_materials_transmission, _ior, _volume onto the Dielectric base) and alpha modes.
 #include "gltf_documents.hpp"
+#include "scene/scene_file.hpp"
+#include "scene/scene_writer.hpp"
 #include "scene_checks.hpp"
 
 #include <cmath>
@@ -171,6 +173,53 @@ TEST(GltfTransmission, ImpossibleIorsAndAttenuationsAreNamed) {
                 1.0, {{"KHR_materials_volume", {{"attenuationColor", {2, 0.5, 0.5}}}}}));
         },
         {"KHR_materials_volume.attenuationColor: ", "must be in [0, 1]"});
+}
+
+TEST(GltfAlpha, MaskAndBlendBecomeAlphaMasksWithTheirCutoffAndOpaqueStaysOpaque) {
+    const auto imported = [](const json& modes) {
+        json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.7}}}}};
+        material.update(modes);
+        return importWithMaterial(material).materials[0];
+    };
+    const Material mask = imported({{"alphaMode", "MASK"}, {"alphaCutoff", 0.3}});
+    EXPECT_TRUE(mask.masked());
+    EXPECT_FLOAT_EQ(mask.alphaCutoff, 0.3f);
+    EXPECT_FLOAT_EQ(mask.alpha, 0.7f);
+    EXPECT_FLOAT_EQ(imported({{"alphaMode", "MASK"}}).alphaCutoff, 0.5f) << "glTF's default";
+    EXPECT_FLOAT_EQ(imported({{"alphaMode", "BLEND"}}).alphaCutoff, 0.5f);
+    EXPECT_FALSE(imported({{"alphaMode", "OPAQUE"}, {"alphaCutoff", 0.3}}).masked());
+    EXPECT_FALSE(imported(json::object()).masked());
+    testing::expectInputError(
+        [&] {
+            imported({{"alphaMode", "CLIP"}});
+        },
+        {"memory.gltf: materials[0].alphaMode: ", "unknown alpha mode 'CLIP'"});
+    testing::expectInputError(
+        [&] {
+            imported({{"alphaMode", "MASK"}, {"alphaCutoff", -1}});
+        },
+        {"materials[0].alphaCutoff: ", "must be in [0, 1]"});
+}
+
+TEST(GltfAlpha, SceneFilesReadAndWriteAlphaMasks) {
+    const json document = {
+        {"materials",
+         {{{"name", "leaf"},
+           {"layers", {{{"kind", "diffuse"}}}},
+           {"alpha_cutoff", 0.4},
+           {"alpha", 0.9}}}},
+        {"meshes", {{{"name", "leaf"}, {"material", "leaf"}, {"plane", {{"size", {1, 1}}}}}}},
+        {"instances", {{{"mesh", "leaf"}}}}};
+    const Scene scene = parseSceneFile(document.dump(), "leaf.json");
+    EXPECT_FLOAT_EQ(scene.materials[0].alphaCutoff, 0.4f);
+    EXPECT_FLOAT_EQ(scene.materials[0].alpha, 0.9f);
+    const Scene again = parseSceneFile(formatSceneFile(scene), "again.json");
+    EXPECT_EQ(again.materials[0].alphaCutoff, scene.materials[0].alphaCutoff);
+    EXPECT_EQ(again.materials[0].alpha, scene.materials[0].alpha);
+    json broken = document;
+    broken["materials"][0]["alpha_cutoff"] = 1.5;
+    testing::expectInputError([&] { parseSceneFile(broken.dump(), "leaf.json"); },
+                              {"leaf.json: materials[0].alpha_cutoff: ", "out of range"});
 }
 
 } // namespace
