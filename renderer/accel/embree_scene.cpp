@@ -37,7 +37,14 @@ void EmbreeScene::filterHits(const RTCFilterFunctionNArguments* arguments) {
             continue;
         const glm::vec2 barycentrics(RTCHitN_u(arguments->hit, arguments->N, i),
                                      RTCHitN_v(arguments->hit, arguments->N, i));
-        if (!self->filter_(RTCHitN_geomID(arguments->hit, arguments->N, i),
+        shading::Ray ray{};
+        ray.origin = glm::vec3(RTCRayN_org_x(arguments->ray, arguments->N, i),
+                               RTCRayN_org_y(arguments->ray, arguments->N, i),
+                               RTCRayN_org_z(arguments->ray, arguments->N, i));
+        ray.direction = glm::vec3(RTCRayN_dir_x(arguments->ray, arguments->N, i),
+                                  RTCRayN_dir_y(arguments->ray, arguments->N, i),
+                                  RTCRayN_dir_z(arguments->ray, arguments->N, i));
+        if (!self->filter_(ray, RTCHitN_geomID(arguments->hit, arguments->N, i),
                            RTCHitN_primID(arguments->hit, arguments->N, i), barycentrics))
             arguments->valid[i] = 0;
     }

@@ -12,10 +12,10 @@
 
 namespace glint::accel {
 
-// Whether a hit on `primitive` of `instance` at `barycentrics` (weights of corners 1 and 2)
-// counts: alpha masks (shading/alpha_mask.glsl); empty, every hit counts.
-using SurfaceFilter =
-    std::function<bool(std::uint32_t instance, std::uint32_t primitive, glm::vec2 barycentrics)>;
+// Whether a hit of `ray` on `primitive` of `instance` at `barycentrics` (weights of corners 1
+// and 2) counts: alpha masks and blending (shading/alpha_mask.glsl); empty, every hit counts.
+using SurfaceFilter = std::function<bool(const shading::Ray& ray, std::uint32_t instance,
+                                         std::uint32_t primitive, glm::vec2 barycentrics)>;
 
 class EmbreeScene {
 public:

@@ -34,10 +34,11 @@ layout(binding = GLINT_SCENE_BINDING + 12, std430) buffer SceneRayCounters { uin
 #define GLINT_LIGHTS() sceneLights
 #define GLINT_LOCAL_LIGHT(i) sceneLocalLights[i]
 
-// The traversal skips hits where an alpha mask leaves no surface.
+// The traversal skips hits where an alpha mask or blend leaves no surface.
 #include "shading/alpha_mask.glsl"
-#define GLINT_SURFACE_PRESENT(id, barycentrics)                                                    \
-    surfacePresent(sceneInstanceFirst[(id).x] + (id).y, barycentrics)
+#define GLINT_SURFACE_PRESENT(id, barycentrics, ray)                                               \
+    surfacePresent(sceneInstanceFirst[(id).x] + (id).y, barycentrics,                             \
+                   rayBlendSample(ray, sceneInstanceFirst[(id).x] + (id).y))
 #define GLINT_SCENE_HAS_ALPHA_MASKS (sceneLights.scene.x != 0.0)
 #define GLINT_BVH_BINDING GLINT_SCENE_BINDING
 #include "accel/bvh_bindings.glsl"

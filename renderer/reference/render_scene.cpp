@@ -12,10 +12,12 @@ RenderScene::RenderScene(const scene::Scene& source)
     , data(shading::buildSceneData(source, triangles)) {
     accel::SurfaceFilter filter;
     if (std::any_of(source.materials.begin(), source.materials.end(),
-                    [](const scene::Material& m) { return m.masked(); }))
-        filter = [this](std::uint32_t instance, std::uint32_t primitive, glm::vec2 barycentrics) {
-            return shading::surfacePresent(
-                {&data, nullptr}, data.instanceFirstTriangle[instance] + primitive, barycentrics);
+                    [](const scene::Material& m) { return m.seeThrough(); }))
+        filter = [this](const shading::Ray& ray, std::uint32_t instance, std::uint32_t primitive,
+                        glm::vec2 barycentrics) {
+            const std::uint32_t triangle = data.instanceFirstTriangle[instance] + primitive;
+            return shading::surfacePresent({&data, nullptr}, triangle, barycentrics,
+                                           shading::rayBlendSample(ray, triangle));
         };
     embree = std::make_unique<accel::EmbreeScene>(triangles, std::move(filter));
 }

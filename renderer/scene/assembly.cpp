@@ -2,6 +2,7 @@
 
 #include "scene/mesh_tools.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -33,10 +34,9 @@ std::uint32_t appendAssets(Scene& scene, const Scene& part) {
     const auto textureBase = static_cast<int>(scene.textures.size());
     scene.textures.insert(scene.textures.end(), part.textures.begin(), part.textures.end());
     for (Material material : part.materials) {
-        for (int* texture : {&material.textures.baseColor, &material.textures.roughness,
-                             &material.textures.metalness, &material.textures.normal})
-            if (*texture >= 0)
-                *texture += textureBase;
+        for (const auto& [key, slot] : kTextureSlots)
+            if (int& texture = material.textures.*slot; texture >= 0)
+                texture += textureBase;
         scene.materials.push_back(std::move(material));
     }
     for (Mesh mesh : part.meshes) {
@@ -53,8 +53,9 @@ glm::mat4 placement(const glm::vec3& translation, float yawRadians, const glm::v
 }
 
 bool isTextured(const Material& material) {
-    const MaterialTextures& t = material.textures;
-    return t.baseColor >= 0 || t.roughness >= 0 || t.metalness >= 0 || t.normal >= 0;
+    return std::any_of(kTextureSlots.begin(), kTextureSlots.end(), [&material](const auto& slot) {
+        return material.textures.*slot.second >= 0;
+    });
 }
 
 void finishScene(Scene& scene) {

@@ -49,8 +49,16 @@ void add(ContentHasher& hasher, const Material& material) {
     const MaterialTextures& t = material.textures;
     hasher.add(t.baseColor).add(t.roughness).add(t.metalness).add(t.normal).add(t.normalScale);
     hasher.add(material.doubleSided);
-    if (material.masked()) // only then: unmasked materials keep their hashes
+    // What later versions added counts only where it is used: older scenes keep their hashes.
+    for (const int slot : {t.emission, t.clearcoat, t.clearcoatRoughness})
+        if (slot >= 0)
+            hasher.add(slot);
+    if (material.clearcoat)
+        hasher.add(std::string_view("clearcoat"));
+    if (material.seeThrough())
         hasher.add(material.alphaCutoff).add(material.alpha);
+    if (material.alphaBlend)
+        hasher.add(std::string_view("alpha blend"));
 }
 
 void add(ContentHasher& hasher, const Camera& camera) {

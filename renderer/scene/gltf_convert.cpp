@@ -368,13 +368,16 @@ private:
             index < 0 ? fallback : element(model_.materials, index, "materials", path, errors_);
         const std::string materialPath =
             index < 0 ? path : indexed("materials", static_cast<std::size_t>(index));
-        const std::uint32_t converted = addMaterial(scene_, material(source, materialPath));
+        const GltfMaterialTextures textures = gltfMaterialTextures(source, materialPath, errors_);
+        const std::uint32_t converted =
+            addMaterial(scene_, material(source, textures, materialPath));
         materials_.emplace(index, converted);
-        uvMappings_.emplace(converted, gltfUvMapping(source, materialPath, errors_));
+        uvMappings_.emplace(converted, gltfUvMapping(textures, errors_));
         return converted;
     }
 
-    Material material(const tinygltf::Material& source, const std::string& path) {
+    Material material(const tinygltf::Material& source, const GltfMaterialTextures& textureRefs,
+                      const std::string& path) {
         const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
         if (pbr.baseColorFactor.size() != 4)
             errors_.fail(path + ".pbrMetallicRoughness.baseColorFactor", "expected 4 numbers");
@@ -384,13 +387,13 @@ private:
         Material material;
         material.name = source.name;
         material.doubleSided = source.doubleSided;
-        // BLEND is alpha-tested too, at glTF's default cutoff: glint has no partly present
-        // surfaces (the scenes/README.md notes the difference).
-        if (source.alphaMode == "MASK" || source.alphaMode == "BLEND") {
-            const double cutoff = source.alphaMode == "MASK" ? source.alphaCutoff : 0.5;
-            if (!(cutoff >= 0.0 && cutoff <= 1.0))
+        if (source.alphaMode == "MASK") {
+            if (!(source.alphaCutoff >= 0.0 && source.alphaCutoff <= 1.0))
                 errors_.fail(path + ".alphaCutoff", "must be in [0, 1]");
-            material.alphaCutoff = static_cast<float>(cutoff);
+            material.alphaCutoff = static_cast<float>(source.alphaCutoff);
+            material.alpha = unit(pbr.baseColorFactor[3]);
+        } else if (source.alphaMode == "BLEND") {
+            material.alphaBlend = true;
             material.alpha = unit(pbr.baseColorFactor[3]);
         } else if (source.alphaMode != "OPAQUE") {
             errors_.fail(path + ".alphaMode",
@@ -403,8 +406,10 @@ private:
             coat.kind = LayerKind::DielectricCoat;
             coat.coverage = unit(number(clearcoat->second, "clearcoatFactor", 0.0));
             coat.roughness = unit(number(clearcoat->second, "clearcoatRoughnessFactor", 0.0));
-            if (coat.coverage > 0.0f)
+            if (coat.coverage > 0.0f) {
                 material.layers.push_back(coat);
+                material.clearcoat = true;
+            }
         }
         if (const auto glass = glassBase(source, roughness, path)) {
             material.layers.push_back(*glass);
@@ -427,13 +432,17 @@ private:
         material.emission =
             glm::max(vectorOf<3>(source.emissiveFactor) * strength, glm::vec3(0.0f));
         MaterialTextures& textures = material.textures;
-        textures.baseColor = texture(pbr.baseColorTexture.index, true,
-                                     path + ".pbrMetallicRoughness.baseColorTexture");
-        textures.roughness = texture(pbr.metallicRoughnessTexture.index, false,
-                                     path + ".pbrMetallicRoughness.metallicRoughnessTexture");
+        textures.baseColor = texture(textureRefs.baseColor, true);
+        textures.roughness = texture(textureRefs.metallicRoughness, false);
         textures.metalness = textures.roughness;
-        textures.normal = texture(source.normalTexture.index, false, path + ".normalTexture");
+        textures.normal = texture(textureRefs.normal, false);
         textures.normalScale = static_cast<float>(source.normalTexture.scale);
+        if (material.emission != glm::vec3(0.0f)) // glTF's emissive factor defaults to black
+            textures.emission = texture(textureRefs.emissive, true);
+        if (material.clearcoat) {
+            textures.clearcoat = texture(textureRefs.clearcoat, false);
+            textures.clearcoatRoughness = texture(textureRefs.clearcoatRoughness, false);
+        }
         return material;
     }
 
@@ -490,7 +499,9 @@ private:
     }
 
     // The coordinates it reads are the material's UvMapping.
-    int texture(int index, bool srgb, const std::string& path) {
+    int texture(const GltfTextureRef& ref, bool srgb) {
+        const int index = ref.index;
+        const std::string& path = ref.path;
         if (index < 0)
             return -1;
         const tinygltf::Texture& source =

@@ -19,17 +19,17 @@
 // with KHR_materials_ior's ior and KHR_materials_volume's attenuation as absorption.
 // Emission = emissiveFactor (times KHR_materials_emissive_strength). Textures: baseColorTexture
 // (sRGB) -> baseColor; metallicRoughnessTexture -> roughness (green) and metalness (blue);
-// normalTexture -> normal with its scale. The texture coordinates are the set the material's
-// textures read, with their KHR_texture_transform applied (gltf_uv_mapping.hpp).
-// Camera: the perspective camera of the first node (in node order) reached from the scene that has
-// one, with its yfov (its aspectRatio is not applied: the render's size decides); an orthographic
-// one there is an error.
-// Animations: the first animation's node channels (gltf_animation.hpp). Lights:
-// KHR_lights_punctual's point, spot and directional lights (gltf_lights.hpp); a light on an
-// animated node is an error.
-// Alpha: MASK (and BLEND, at cutoff 0.5) become alpha masks (Material::alphaCutoff).
-// Not carried over: occlusion and emissive textures, samplers (textures repeat), clearcoat
-// textures, skins, morph targets.
+// normalTexture -> normal with its scale; emissiveTexture (sRGB) -> emission;
+// KHR_materials_clearcoat's clearcoatTexture (red) -> clearcoat, clearcoatRoughnessTexture
+// (green) -> clearcoatRoughness, on the clearcoat layer (Material::clearcoat). The texture
+// coordinates are the set the material's textures read, with their KHR_texture_transform applied
+// (gltf_uv_mapping.hpp). Camera: the perspective camera of the first node (in node order) reached
+// from the scene that has one, with its yfov (its aspectRatio is not applied: the render's size
+// decides); an orthographic one there is an error. Animations: the first animation's node channels
+// (gltf_animation.hpp). Lights: KHR_lights_punctual's point, spot and directional lights
+// (gltf_lights.hpp); a light on an animated node is an error. Alpha: MASK becomes an alpha mask
+// (Material::alphaCutoff), BLEND stochastic transparency (Material::alphaBlend). Not carried over:
+// occlusion and clearcoat normal textures, samplers (textures repeat), skins, morph targets.
 
 #include "scene/scene.hpp"
 

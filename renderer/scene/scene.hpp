@@ -6,11 +6,13 @@
 
 #include "scene/motion.hpp"
 
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace glint::scene {
@@ -74,11 +76,25 @@ struct TextureImage {
 // -1: no texture. Textures multiply the layer's constant parameter (glTF convention).
 struct MaterialTextures {
     int baseColor = -1; // multiplies the albedo of the base layer (or F0 of a conductor base)
-    int roughness = -1; // green channel, multiplies every layer's roughness (glTF convention)
+    int roughness = -1; // green channel, multiplies the roughness of every layer but a clearcoat
     int metalness = -1; // blue channel, multiplies the base layer's metalness
     int normal = -1;    // tangent-space normal map: texel = n * 0.5 + 0.5, y along the bitangent
+    int emission = -1;  // rgb, multiplies the material's emission
+    int clearcoat = -1; // red channel, multiplies the clearcoat's coverage
+    int clearcoatRoughness = -1; // green channel, multiplies the clearcoat's roughness
     float normalScale = 1.0f;
 };
+
+// The texture slots by their scene-file names, for code that treats every slot alike.
+inline constexpr std::array<std::pair<const char*, int MaterialTextures::*>, 7> kTextureSlots{{
+    {"base_color", &MaterialTextures::baseColor},
+    {"roughness", &MaterialTextures::roughness},
+    {"metalness", &MaterialTextures::metalness},
+    {"normal", &MaterialTextures::normal},
+    {"emission", &MaterialTextures::emission},
+    {"clearcoat", &MaterialTextures::clearcoat},
+    {"clearcoat_roughness", &MaterialTextures::clearcoatRoughness},
+}};
 
 struct Material {
     std::string name;
@@ -87,12 +103,19 @@ struct Material {
     glm::vec3 emission{0.0f};          // emitted radiance; > 0 makes the mesh an area light
     MaterialTextures textures;
     bool doubleSided = true;
-    // Alpha mask (glTF's alphaMode MASK): where `alpha` times the base colour texture's alpha is
-    // below the cutoff there is no surface, for every ray and raster pass alike. 0: opaque.
+    // The top layer is glTF's clearcoat (KHR_materials_clearcoat), a coat of its own: the
+    // clearcoat textures scale it and the roughness texture leaves it alone.
+    bool clearcoat = false;
+    // Alpha (glTF's alphaMode), over `alpha` times the base colour texture's alpha, for every
+    // ray and raster pass alike. A mask (alphaCutoff > 0): there is no surface where alpha is
+    // below the cutoff. Blend: the surface is there for a fraction alpha of the rays and pixels
+    // that reach it (stochastic transparency: a thin sheet letting 1 - alpha through unbent).
     float alphaCutoff = 0.0f;
+    bool alphaBlend = false;
     float alpha = 1.0f;
 
     bool masked() const { return alphaCutoff > 0.0f; }
+    bool seeThrough() const { return masked() || alphaBlend; } // some rays pass through it
 };
 
 struct CameraKey {

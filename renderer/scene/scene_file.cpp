@@ -189,9 +189,23 @@ private:
         material.emission = object.vec3("emission", 0.0f, noLimit, glm::vec3(0.0f));
         material.doubleSided = object.boolean("double_sided", true);
         material.alphaCutoff = object.number("alpha_cutoff", 0.0f, 1.0f, 0.0f);
+        material.alphaBlend = object.boolean("alpha_blend", false);
+        if (material.alphaBlend && material.masked())
+            object.required("alpha_blend")
+                .fail("a material is either alpha-blended or masked "
+                      "by alpha_cutoff, not both");
         material.alpha = object.number("alpha", 0.0f, 1.0f, 1.0f);
-        if (const auto textures = object.optional("textures"))
+        material.clearcoat = object.boolean("clearcoat", false);
+        if (material.clearcoat && material.layers.size() < 2)
+            object.required("clearcoat")
+                .fail("a clearcoat is the top layer of a stack: the "
+                      "material needs a coat above its base");
+        if (const auto textures = object.optional("textures")) {
             material.textures = readMaterialTextures(*textures);
+            if (!material.clearcoat &&
+                (material.textures.clearcoat >= 0 || material.textures.clearcoatRoughness >= 0))
+                textures->fail("clearcoat textures need \"clearcoat\": true on the material");
+        }
         object.finish();
         scene_.materials.push_back(std::move(material));
     }
@@ -203,10 +217,8 @@ private:
             if (const auto name = object.optional(key))
                 index = static_cast<int>(textureNames_.find(*name));
         };
-        slot("base_color", textures.baseColor);
-        slot("roughness", textures.roughness);
-        slot("metalness", textures.metalness);
-        slot("normal", textures.normal);
+        for (const auto& [key, member] : kTextureSlots)
+            slot(key, textures.*member);
         textures.normalScale = object.number("normal_scale", 0.0f, 10.0f, 1.0f);
         object.finish();
         return textures;

@@ -94,17 +94,17 @@ Json materialJson(const Material& material, const std::string& name,
                  {"layers", layers},
                  {"emission", vec(material.emission)},
                  {"double_sided", material.doubleSided}};
-    if (material.masked()) {
+    if (material.masked())
         json["alpha_cutoff"] = material.alphaCutoff;
+    if (material.alphaBlend)
+        json["alpha_blend"] = true;
+    if (material.seeThrough())
         json["alpha"] = material.alpha;
-    }
-    const MaterialTextures& t = material.textures;
-    Json textures = {{"normal_scale", t.normalScale}};
-    for (const auto& [key, index] : {std::pair{"base_color", t.baseColor},
-                                     {"roughness", t.roughness},
-                                     {"metalness", t.metalness},
-                                     {"normal", t.normal}})
-        if (index >= 0)
+    if (material.clearcoat)
+        json["clearcoat"] = true;
+    Json textures = {{"normal_scale", material.textures.normalScale}};
+    for (const auto& [key, slot] : kTextureSlots)
+        if (const int index = material.textures.*slot; index >= 0)
             textures[key] = textureNames[static_cast<std::size_t>(index)];
     json["textures"] = textures;
     return json;

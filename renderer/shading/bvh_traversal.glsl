@@ -13,12 +13,12 @@
 #include "shading/bvh_layout.glsl"
 #include "shading/ray.glsl"
 
-// GLINT_SURFACE_PRESENT(id, barycentrics): whether a hit on the triangle with BVH id `id`
-// (instance, primitive) counts, and GLINT_SCENE_HAS_ALPHA_MASKS, the same for every ray,
-// whether any might not; an includer with the scene's materials provides the alpha mask test
+// GLINT_SURFACE_PRESENT(id, barycentrics, ray): whether a hit of the ray on the triangle with
+// BVH id `id` (instance, primitive) counts, and GLINT_SCENE_HAS_ALPHA_MASKS, the same for every
+// ray, whether any might not; an includer with the scene's materials provides the alpha test
 // (gpu_scene_bindings.glsl), the BVH alone counts every hit.
 #ifndef GLINT_SURFACE_PRESENT
-#define GLINT_SURFACE_PRESENT(id, barycentrics) true
+#define GLINT_SURFACE_PRESENT(id, barycentrics, ray) true
 #define GLINT_SCENE_HAS_ALPHA_MASKS false
 #endif
 
@@ -209,7 +209,7 @@ GLINT_FN Hit traverseBvh(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
         hit = traverseBvhOnce(GLINT_BVH_ARGS beyond, anyHit && !masks);
         nodesVisited += hit.nodesVisited;
         if (!masks || hit.instance == kNoHit ||
-            GLINT_SURFACE_PRESENT(uvec2(hit.instance, hit.primitive), hit.barycentrics))
+            GLINT_SURFACE_PRESENT(uvec2(hit.instance, hit.primitive), hit.barycentrics, ray))
             break;
         beyond.tMin = hit.t;
         hit.instance = kNoHit; // a ray through more holes than that ends as a miss

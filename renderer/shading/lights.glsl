@@ -4,13 +4,15 @@
 // lights (emissive triangles and punctual lights, chosen by power from one CDF). The pdfs are
 // what multiple importance sampling weighs BSDF-sampled paths against; punctual lights are
 // delta lights that no BSDF sample reaches. The includer provides GLINT_LIGHTS() -> SceneLights,
-// GLINT_LOCAL_LIGHT(i) -> LocalLight and GLINT_TRIANGLE(i).
+// GLINT_LOCAL_LIGHT(i) -> LocalLight, GLINT_TRIANGLE(i), GLINT_MATERIAL_TEXTURES(i) and
+// texture.glsl's accessors.
 #ifndef GLINT_SHADING_LIGHTS_GLSL
 #define GLINT_SHADING_LIGHTS_GLSL
 
 #include "shading/sampling.glsl"
 #include "shading/scene_layout.glsl"
 #include "shading/sky.glsl"
+#include "shading/texture.glsl"
 
 GLINT_SHADING_BEGIN
 
@@ -191,6 +193,11 @@ GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(v
     s.pdf = areaLightPdf(GLINT_SCENE_ARGS lights, point, onLight, normal, float(low));
     s.distance = distance;
     s.radiance = vec3(light.emission);
+    int emissionTexture = GLINT_MATERIAL_TEXTURES(uint(triangle.info.x + 0.5f)).coatAndEmission.x;
+    if (emissionTexture >= 0) {
+        vec2 uv = triangleTexcoord(triangle, vec2(su * (1.0f - u.z), su * u.z));
+        s.radiance *= vec3(sampleTexture(GLINT_SCENE_ARGS emissionTexture, uv));
+    }
     s.valid = s.pdf > 0.0f;
     return s;
 }

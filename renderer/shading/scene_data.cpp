@@ -9,7 +9,7 @@
 
 namespace glint::shading {
 
-static_assert(sizeof(TriangleData) == 160 && sizeof(MaterialTextures) == 32 &&
+static_assert(sizeof(TriangleData) == 160 && sizeof(MaterialTextures) == 48 &&
                   sizeof(TextureInfo) == 16 && sizeof(LocalLight) == 64 &&
                   sizeof(SceneLights) == 144,
               "must match the std430 layouts of scene_layout.glsl");
@@ -54,10 +54,11 @@ void addMaterialsAndTextures(const scene::Scene& scene, SceneData& data) {
     for (const scene::Material& material : scene.materials) {
         data.materials.push_back(toShadingMaterial(material));
         const scene::MaterialTextures& t = material.textures;
+        const float cutoff = material.alphaBlend ? -1.0f : material.alphaCutoff;
         data.materialTextures.push_back(
             {glm::ivec4(t.baseColor, t.roughness, t.metalness, t.normal),
-             glm::vec4(t.normalScale, material.doubleSided ? 1.0f : 0.0f, material.alphaCutoff,
-                       material.alpha)});
+             glm::ivec4(t.emission, t.clearcoat, t.clearcoatRoughness, material.clearcoat ? 1 : 0),
+             glm::vec4(t.normalScale, material.doubleSided ? 1.0f : 0.0f, cutoff, material.alpha)});
     }
     for (const scene::TextureImage& texture : scene.textures) {
         data.textures.push_back({glm::uvec4(static_cast<std::uint32_t>(data.texels.size()),
@@ -102,7 +103,26 @@ LocalLight punctualRecord(const scene::PunctualLight& light) {
                   spot ? std::cos(glm::radians(light.outerConeDegrees)) : 0.0f)};
 }
 
+// Per material: the mean colour of its emission texture as the shaders read it, 1 without one.
+std::vector<glm::vec3> emissionTextureMeans(const scene::Scene& scene, const SceneData& data) {
+    std::vector<glm::vec3> means;
+    for (const scene::Material& material : scene.materials) {
+        glm::dvec3 sum(1.0);
+        if (const int index = material.textures.emission; index >= 0) {
+            const glm::uvec4 placement = data.textures[std::size_t(index)].placement;
+            const std::size_t texels = std::size_t(placement.y) * placement.z;
+            sum = glm::dvec3(0.0);
+            for (std::size_t p = 0; p < texels; ++p)
+                sum += glm::dvec3(data.texels[placement.x + p]);
+            sum /= double(std::max<std::size_t>(texels, 1));
+        }
+        means.emplace_back(sum);
+    }
+    return means;
+}
+
 void addLocalLights(const scene::Scene& scene, SceneData& data) {
+    const std::vector<glm::vec3> textureMeans = emissionTextureMeans(scene, data);
     double total = 0.0;
     std::vector<double> cumulative;
     const auto add = [&](const LocalLight& light, float weight) {
@@ -115,13 +135,17 @@ void addLocalLights(const scene::Scene& scene, SceneData& data) {
         const scene::Material& material = scene.materials[std::size_t(triangle.info.x)];
         const glm::vec3 a(triangle.position0), b(triangle.position1), c(triangle.position2);
         const float area = 0.5f * glm::length(glm::cross(b - a, c - a));
-        if (luminance(material.emission) <= 0.0f || area <= 0.0f)
+        // A textured emitter is weighed by its texture's mean: any weight that is positive
+        // wherever the triangle emits keeps the estimate unbiased.
+        const float power =
+            area * luminance(material.emission * textureMeans[std::size_t(triangle.info.x)]);
+        if (power <= 0.0f)
             continue;
         triangle.info.y = float(data.localLights.size());
         add({glm::vec4(material.emission, area),
              glm::vec4(0.0f, float(t), material.doubleSided ? 1.0f : 0.0f, kLightTriangle),
              glm::vec4(0.0f), glm::vec4(0.0f)},
-            area * luminance(material.emission));
+            power);
     }
     const float sceneRadius = 0.5f * scene.worldBounds().extent();
     data.lights.punctual.x = float(data.localLights.size());
@@ -171,7 +195,7 @@ SceneData buildSceneData(const scene::Scene& scene, const accel::WorldTriangles&
     data.lights = makeLights(scene, data.localLights.size());
     data.lights.punctual = punctual;
     data.lights.scene.x = std::any_of(scene.materials.begin(), scene.materials.end(),
-                                      [](const scene::Material& m) { return m.masked(); })
+                                      [](const scene::Material& m) { return m.seeThrough(); })
                               ? 1.0f
                               : 0.0f;
     if (data.localLights.empty()) // keeps the GPU buffer non-empty; never chosen (count 0)

@@ -24,8 +24,10 @@ struct TriangleData {
 
 struct MaterialTextures {
     ivec4 textures; // baseColor, roughness, metalness, normal: texture index or -1
-    vec4 options;   // x: normal scale, y: 1 if double sided, z: alpha cutoff (0: opaque),
-                    // w: alpha factor
+    ivec4 coatAndEmission; // x: emission, y: clearcoat, z: clearcoat roughness texture or -1;
+                           // w: 1 if layer 0 is a clearcoat (scene::Material::clearcoat)
+    vec4 options; // x: normal scale, y: 1 if double sided, z: alpha cutoff (0: opaque, -1:
+                  // blend), w: alpha factor
 };
 
 struct TextureInfo {

@@ -52,13 +52,25 @@ GLINT_FN void applyMaterialTextures(GLINT_SCENE_PARAMS IN(MaterialTextures) text
         material.layers[base].color =
             vec4(vec3(material.layers[base].color) * vec3(colour), material.layers[base].color.w);
     }
+    // A clearcoat (layer 0) has textures of its own instead of the roughness texture.
+    uint firstRough = textures.coatAndEmission.w != 0 ? 1u : 0u;
     if (textures.textures.y >= 0) {
         float roughness = sampleTexture(GLINT_SCENE_ARGS textures.textures.y, uv).y;
-        for (uint i = 0u; i < layerCount(material); ++i)
+        for (uint i = firstRough; i < layerCount(material); ++i)
             material.layers[i].parameters.y *= roughness;
     }
     if (textures.textures.z >= 0)
         material.layers[base].base.x *= sampleTexture(GLINT_SCENE_ARGS textures.textures.z, uv).z;
+    if (textures.coatAndEmission.y >= 0)
+        material.layers[0].parameters.w *=
+            sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.y, uv).x;
+    if (textures.coatAndEmission.z >= 0)
+        material.layers[0].parameters.y *=
+            sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.z, uv).y;
+    if (textures.coatAndEmission.x >= 0) {
+        vec4 emission = sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.x, uv);
+        material.emission = vec4(vec3(material.emission) * vec3(emission), material.emission.w);
+    }
 }
 
 // The surface at barycentrics (u, v) of a world triangle, seen along `direction`.
@@ -77,9 +89,7 @@ GLINT_FN Surface surfaceOfTriangle(GLINT_SCENE_PARAMS IN(vec3) direction, uint w
     s.geometricNormal = normalize(cross(p1 - p0, p2 - p0));
     vec3 normal = normalize(w * vec3(triangle.normal0) + u * vec3(triangle.normal1) +
                             v * vec3(triangle.normal2));
-    vec2 uv = w * vec2(triangle.position0.w, triangle.normal0.w) +
-              u * vec2(triangle.position1.w, triangle.normal1.w) +
-              v * vec2(triangle.position2.w, triangle.normal2.w);
+    vec2 uv = triangleTexcoord(triangle, barycentrics);
 
     uint materialIndex = uint(triangle.info.x + 0.5f);
     s.material = GLINT_MATERIAL(materialIndex);

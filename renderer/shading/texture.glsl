@@ -16,6 +16,14 @@ GLINT_FN vec4 fetchTexel(GLINT_SCENE_PARAMS IN(TextureInfo) info, int x, int y) 
     return GLINT_TEXEL(info.placement.x + uint(y * width + x));
 }
 
+// Texture coordinates at barycentrics (weights of corners 1 and 2) of a triangle.
+GLINT_FN vec2 triangleTexcoord(IN(TriangleData) t, IN(vec2) barycentrics) {
+    float w = 1.0f - barycentrics.x - barycentrics.y;
+    return w * vec2(t.position0.w, t.normal0.w) +
+           barycentrics.x * vec2(t.position1.w, t.normal1.w) +
+           barycentrics.y * vec2(t.position2.w, t.normal2.w);
+}
+
 GLINT_FN vec4 sampleTexture(GLINT_SCENE_PARAMS int texture, IN(vec2) uv) {
     TextureInfo info = GLINT_TEXTURE_INFO(texture);
     float x = (uv.x - floor(uv.x)) * float(info.placement.y) - 0.5f;

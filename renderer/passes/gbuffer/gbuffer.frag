@@ -12,7 +12,8 @@ layout(location = 1) flat in uint worldTriangle;
 layout(location = 0) out uvec4 visibility;
 
 void main() {
-    if (!surfacePresent(worldTriangle, barycentric))
+    if (!surfacePresent(worldTriangle, barycentric,
+                        pixelBlendSample(uvec2(gl_FragCoord.xy), frame.frame.x, worldTriangle)))
         discard;
     visibility = uvec4(worldTriangle + 1u, floatBitsToUint(barycentric.x),
                        floatBitsToUint(barycentric.y), 0u);

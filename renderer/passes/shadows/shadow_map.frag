@@ -10,7 +10,8 @@ layout(location = 2) flat in uint worldTriangle;
 layout(location = 0) out vec4 depth;
 
 void main() {
-    if (!surfacePresent(worldTriangle, barycentric))
+    if (!surfacePresent(worldTriangle, barycentric,
+                        pixelBlendSample(uvec2(gl_FragCoord.xy), frame.frame.x, worldTriangle)))
         discard;
     depth = vec4(lightDepth, 0.0, 0.0, 0.0);
 }

@@ -25,14 +25,18 @@ struct FitParameter {
 };
 
 scene::Material withRoughnessScale(scene::Material material, float scale) {
-    for (scene::MaterialLayer& layer : material.layers)
-        layer.roughness *= scale;
+    // As the shaders apply the texture: a clearcoat keeps its own roughness.
+    for (std::size_t i = material.clearcoat ? 1 : 0; i < material.layers.size(); ++i)
+        material.layers[i].roughness *= scale;
     return material;
 }
 
 // The starting point: the top coat's lobe, the coats' combined coverage, the full base.
 scene::Material initialCheapStack(const scene::Material& full, bool withCoat) {
     scene::Material cheap = full;
+    // The fitted coat stands for all the coats, roughened by the roughness texture as the fit
+    // measured it: it is not a clearcoat of its own.
+    cheap.clearcoat = false;
     const scene::MaterialLayer& base = full.layers.back();
     cheap.layers = {base};
     if (!withCoat)
@@ -152,7 +156,10 @@ BakeResult bakeMaterial(const scene::Material& full, const BakeOptions& options)
         throw InputError("material '" + full.name + "': cannot bake to 0 layers (at least 1)");
     toShadingMaterial(full); // rejects stacks the material code cannot represent
     BakeResult result{full, full.layers.size(), full.layers.size(), false, {}};
-    if (full.layers.size() <= options.maxLayers)
+    // A fitted coat has one coverage and roughness; it cannot follow clearcoat textures.
+    const bool texturedClearcoat =
+        full.textures.clearcoat >= 0 || full.textures.clearcoatRoughness >= 0;
+    if (full.layers.size() <= options.maxLayers || texturedClearcoat)
         return result;
 
     const FitTarget target = fitTarget(full);

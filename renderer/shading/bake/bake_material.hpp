@@ -19,7 +19,9 @@ struct BakeResult {
     scene::Material material; // the baked material (emission, textures, name kept)
     std::size_t layersBefore = 0;
     std::size_t layersAfter = 0;
-    bool fitted = false; // false: already at most maxLayers, returned unchanged with zero error
+    // false: already at most maxLayers, or its clearcoat is textured; returned unchanged with
+    // zero error
+    bool fitted = false;
     FitError error;
 };
 

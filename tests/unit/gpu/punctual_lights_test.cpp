@@ -1,7 +1,8 @@
-// Punctual lights in the hybrid frame against their closed forms: a Lambertian plane under one
+// Lights and alpha in the hybrid frame against their closed forms: a Lambertian plane under one
 // point, spot or directional light has radiance albedo / pi times the light's irradiance at
-// every pixel, a blocker casts its shadow through the shadows pass, and an alpha-masked quad
-// shadows and hides the floor only where its surface is.
+// every pixel, a blocker casts its shadow through the shadows pass, an alpha-masked quad
+// shadows and hides the floor only where its surface is, an alpha-blended sheet for its share
+// of the pixels and shadow rays, and a textured emitter lights the floor as its texture says.
 #include "../accel/test_geometry.hpp"
 #include "gpu_test_fixture.hpp"
 #include "hybrid_render.hpp"
@@ -189,4 +190,60 @@ TEST_F(GpuTest, AnAlphaMaskedQuadHidesAndShadowsTheFloorOnlyWhereItsSurfaceIs) {
     }
     EXPECT_GT(holes, 20);
     EXPECT_GT(surface, 20);
+}
+
+TEST_F(GpuTest, AnAlphaBlendedSheetHidesAndShadowsItsShareOfTheFloor) {
+    // The masked quad as a uniform black sheet of alpha 0.3, seen from above without temporal
+    // passes: each pixel's raster draw keeps the sheet (black) or shows the floor, whose one
+    // shadow ray passes the sheet or not; so a pixel is black or fully lit, lit for
+    // 0.7 * 0.7 of the pixels.
+    scene::Scene s = blendedSheetOverFloor();
+    s.camera.position = {0.0f, 3.0f, 0.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 30.0f; // the view stays on the sheet
+    const vk::Extent2D extent(64, 64);
+    const image::Image image =
+        renderHybrid(gpu(), s, extent, {"taa=0", "shadows.denoise=0", "gi=0"}, 1)
+            .hdr.withChannels({"R", "G", "B"});
+    const float lit = 0.8f / std::numbers::pi_v<float> * 2.0f;
+    int litPixels = 0;
+    const int pixels = int(extent.width * extent.height);
+    for (int p = 0; p < pixels; ++p) {
+        const float value = image.pixels[std::size_t(p) * 3];
+        const bool isLit = std::abs(value - lit) < 0.01f * lit;
+        ASSERT_TRUE(isLit || value == 0.0f) << "pixel " << p << " is " << value;
+        litPixels += isLit;
+    }
+    // Binomial: standard deviation sqrt(0.49 * 0.51 / 4096) = 0.0078; the bound is 4.5 of it.
+    EXPECT_NEAR(double(litPixels) / pixels, 0.49, 0.035);
+}
+
+TEST_F(GpuTest, ATexturedEmitterLightsTheFloorAsItsTextureSays) {
+    // Looking down at the floor from between it and the panel: its radiance is 0.8 / pi times
+    // the irradiance integral of the textured panel, brighter below the panel's white half.
+    scene::Scene s = texturedEmitterOverFloor();
+    s.camera.position = {0.0f, 0.5f, 0.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 90.0f;
+    // Without TAA, from 64 light samples per pixel, summed over each half of the view (about
+    // 110 pixels): the sums came out 1.8% and 1.2% low, the bound leaves room for their noise.
+    const image::Image image =
+        renderHybrid(gpu(), s, kLitPlaneExtent, {"gi=0", "taa=0", "lighting.area_samples=64"}, 1)
+            .hdr.withChannels({"R", "G", "B"});
+    const std::vector<glm::vec3> points = planePoints(s, kLitPlaneExtent);
+    double measured[2] = {0.0, 0.0}, expected[2] = {0.0, 0.0};
+    for (std::size_t p = 0; p < points.size(); ++p) {
+        if (std::abs(points[p].x) < 0.1f)
+            continue;
+        const int half = points[p].x < 0.0f ? 0 : 1;
+        measured[half] += image.pixels[p * 3];
+        expected[half] +=
+            0.8 / std::numbers::pi * texturedEmitterIrradiance(points[p].x, points[p].z);
+    }
+    EXPECT_GT(expected[0], 1.3 * expected[1]) << "the view must show the texture's two halves";
+    for (int half : {0, 1})
+        EXPECT_NEAR(measured[half], expected[half], 0.03 * expected[half])
+            << (half == 0 ? "below the white half" : "below the black half");
 }

@@ -1,6 +1,6 @@
 add_executable(reference_tests closed_form_test.cpp determinism_test.cpp reference_store_test.cpp
                committed_references_test.cpp noise_floor_test.cpp
-               path_components_test.cpp)
+               path_components_test.cpp surface_textures_test.cpp)
 target_compile_definitions(reference_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(reference_tests PRIVATE glint_reference glint_scene GTest::gtest_main
                       glint_warnings)

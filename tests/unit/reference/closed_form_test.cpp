@@ -274,3 +274,35 @@ TEST(ReferenceClosedForm, AnAlphaMaskedQuadShadowsTheFloorOnlyWhereItsSurfaceIs)
                 EXPECT_EQ(e.mean, glm::dvec3(0.0)) << where;
         }
 }
+
+TEST(ReferenceClosedForm, ATexturedEmitterLightsTheFloorAsItsTextureSays) {
+    // Below the panel's white half the floor is brighter than below its black half, by the
+    // irradiance integral of the textured radiance; with the texture ignored it would be
+    // symmetric and twice as bright at the centre.
+    scene::Scene s = texturedEmitterOverFloor();
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 1.0f;
+    for (const float x : {-0.5f, 0.0f, 0.5f}) {
+        s.camera.position = {x, 0.5f, 0.0f};
+        s.camera.target = {x, 0.0f, 0.0f};
+        const double expected = 0.8 / std::numbers::pi * texturedEmitterIrradiance(x, 0.0f);
+        expectWithinError(renderWindow(s, 8, 1024, 4), glm::dvec3(expected),
+                          ("textured emitter, x = " + std::to_string(x)).c_str());
+    }
+}
+
+TEST(ReferenceClosedForm, AnAlphaBlendedSheetPassesOneMinusAlphaOfTheLightAndOfTheView) {
+    // The masked quad as a uniform sheet of alpha 0.3: the floor below gets 0.7 of the light,
+    // and seen from above 0.7 of that floor shows through the black sheet.
+    scene::Scene s = blendedSheetOverFloor();
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.verticalFovDegrees = 1.0f;
+    const double floor = 0.8 / std::numbers::pi * 2.0 * 0.7;
+    for (const float height : {0.5f, 3.0f}) {
+        s.camera.position = {0.3f, height, 0.0f};
+        s.camera.target = {0.3f, 0.0f, 0.0f};
+        expectWithinError(renderWindow(s, 8, 1024, 4),
+                          glm::dvec3(height < 1.0f ? floor : 0.7 * floor),
+                          ("blended sheet from " + std::to_string(height) + " m").c_str());
+    }
+}

@@ -1,6 +1,7 @@
 // glTF materials: texture coordinates (a second set, KHR_texture_transform, applied to the
-// mesh's coordinates; the named error when a material's textures disagree), transmission
-// (KHR_materials_transmission, _ior, _volume onto the Dielectric base) and alpha modes.
+// mesh's coordinates; the named error when a material's textures disagree), emissive and
+// clearcoat textures, transmission (KHR_materials_transmission, _ior, _volume onto the
+// Dielectric base) and alpha modes.
 #include "gltf_documents.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/scene_writer.hpp"
@@ -119,6 +120,62 @@ TEST(GltfTexcoords, TexturesOfOneMaterialReadingDifferentCoordinatesAreNamed) {
         {"KHR_texture_transform.scale", "2"});
 }
 
+// The strip's material with an emissive texture and a clearcoat with both of its textures, all
+// reading texture 0 through `info`.
+json emissiveClearcoatStrip(const json& info, double emissive = 2.0) {
+    json document = texturedStrip({{"index", 0}});
+    json& material = document["materials"][0];
+    material["emissiveFactor"] = {emissive, emissive, emissive};
+    material["emissiveTexture"] = info;
+    material["extensions"] = {{"KHR_materials_clearcoat",
+                               {{"clearcoatFactor", 0.9},
+                                {"clearcoatRoughnessFactor", 0.4},
+                                {"clearcoatTexture", info},
+                                {"clearcoatRoughnessTexture", info}}}};
+    return document;
+}
+
+TEST(GltfTextures, EmissiveAndClearcoatTexturesFillTheirSlotsOnTheClearcoat) {
+    const Scene scene = testing::importDocument(emissiveClearcoatStrip({{"index", 0}}));
+    testing::expectValidScene(scene);
+    const Material& material = scene.materials.at(0);
+    const MaterialTextures& t = material.textures;
+    ASSERT_GE(t.emission, 0);
+    EXPECT_TRUE(scene.textures.at(t.emission).srgb) << "emissive textures are sRGB-encoded";
+    EXPECT_EQ(t.emission, t.baseColor) << "one decoding of the image serves both";
+    ASSERT_GE(t.clearcoat, 0);
+    EXPECT_FALSE(scene.textures.at(t.clearcoat).srgb);
+    EXPECT_EQ(t.clearcoatRoughness, t.clearcoat);
+    EXPECT_TRUE(material.clearcoat);
+    ASSERT_EQ(material.layers.size(), 3u) << "clearcoat, specular coat, diffuse base";
+    EXPECT_FLOAT_EQ(material.layers[0].coverage, 0.9f);
+    EXPECT_FLOAT_EQ(material.layers[0].roughness, 0.4f);
+    // glTF's emissive factor defaults to black: then the texture is not read.
+    const Scene dark = testing::importDocument(emissiveClearcoatStrip({{"index", 0}}, 0.0));
+    EXPECT_EQ(dark.materials.at(0).textures.emission, -1);
+    // Without a clearcoat the material is not marked and has no clearcoat textures.
+    const Scene plain = testing::importDocument(texturedStrip({{"index", 0}}));
+    EXPECT_FALSE(plain.materials.at(0).clearcoat);
+    EXPECT_EQ(plain.materials.at(0).textures.clearcoat, -1);
+}
+
+TEST(GltfTextures, EmissiveAndClearcoatTexturesShareTheMaterialsCoordinates) {
+    testing::expectInputError(
+        [] {
+            testing::importDocument(emissiveClearcoatStrip({{"index", 0}, {"texCoord", 1}}));
+        },
+        {"memory.gltf: materials[0].emissiveTexture: ",
+         "reads other texture coordinates than "
+         "materials[0].pbrMetallicRoughness.baseColorTexture"});
+    json document = emissiveClearcoatStrip({{"index", 0}});
+    document["materials"][0]["extensions"]["KHR_materials_clearcoat"]["clearcoatRoughnessTexture"]
+            ["extensions"] = {{"KHR_texture_transform", {{"rotation", 1.0}}}};
+    testing::expectInputError(
+        [&] { testing::importDocument(document); },
+        {"materials[0].extensions.KHR_materials_clearcoat.clearcoatRoughnessTexture: ",
+         "reads other texture coordinates"});
+}
+
 json glassMaterial(double transmission, const json& more = json::object()) {
     json extensions = {{"KHR_materials_transmission", {{"transmissionFactor", transmission}}}};
     extensions.update(more);
@@ -175,7 +232,7 @@ TEST(GltfTransmission, ImpossibleIorsAndAttenuationsAreNamed) {
         {"KHR_materials_volume.attenuationColor: ", "must be in [0, 1]"});
 }
 
-TEST(GltfAlpha, MaskAndBlendBecomeAlphaMasksWithTheirCutoffAndOpaqueStaysOpaque) {
+TEST(GltfAlpha, MaskBecomesAnAlphaMaskBlendStochasticTransparencyAndOpaqueStaysOpaque) {
     const auto imported = [](const json& modes) {
         json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.7}}}}};
         material.update(modes);
@@ -186,9 +243,14 @@ TEST(GltfAlpha, MaskAndBlendBecomeAlphaMasksWithTheirCutoffAndOpaqueStaysOpaque)
     EXPECT_FLOAT_EQ(mask.alphaCutoff, 0.3f);
     EXPECT_FLOAT_EQ(mask.alpha, 0.7f);
     EXPECT_FLOAT_EQ(imported({{"alphaMode", "MASK"}}).alphaCutoff, 0.5f) << "glTF's default";
-    EXPECT_FLOAT_EQ(imported({{"alphaMode", "BLEND"}}).alphaCutoff, 0.5f);
+    const Material blend = imported({{"alphaMode", "BLEND"}, {"alphaCutoff", 0.3}});
+    EXPECT_TRUE(blend.alphaBlend);
+    EXPECT_FALSE(blend.masked()) << "a blend has no cutoff";
+    EXPECT_TRUE(blend.seeThrough());
+    EXPECT_FLOAT_EQ(blend.alpha, 0.7f);
+    EXPECT_FALSE(mask.alphaBlend);
     EXPECT_FALSE(imported({{"alphaMode", "OPAQUE"}, {"alphaCutoff", 0.3}}).masked());
-    EXPECT_FALSE(imported(json::object()).masked());
+    EXPECT_FALSE(imported(json::object()).seeThrough());
     testing::expectInputError(
         [&] {
             imported({{"alphaMode", "CLIP"}});
@@ -220,6 +282,57 @@ TEST(GltfAlpha, SceneFilesReadAndWriteAlphaMasks) {
     broken["materials"][0]["alpha_cutoff"] = 1.5;
     testing::expectInputError([&] { parseSceneFile(broken.dump(), "leaf.json"); },
                               {"leaf.json: materials[0].alpha_cutoff: ", "out of range"});
+
+    json blended = document;
+    blended["materials"][0].erase("alpha_cutoff");
+    blended["materials"][0]["alpha_blend"] = true;
+    const Scene sheet = parseSceneFile(blended.dump(), "sheet.json");
+    EXPECT_TRUE(sheet.materials[0].alphaBlend);
+    const Scene sheetAgain = parseSceneFile(formatSceneFile(sheet), "again.json");
+    EXPECT_TRUE(sheetAgain.materials[0].alphaBlend);
+    EXPECT_EQ(sheetAgain.materials[0].alpha, 0.9f);
+    json both = document;
+    both["materials"][0]["alpha_blend"] = true;
+    testing::expectInputError([&] { parseSceneFile(both.dump(), "leaf.json"); },
+                              {"leaf.json: materials[0].alpha_blend: ", "not both"});
+}
+
+TEST(GltfTextures, SceneFilesReadAndWriteEmissiveAndClearcoatTextures) {
+    const json texture = {{"name", "dots"},
+                          {"width", 1},
+                          {"height", 1},
+                          {"channels", 3},
+                          {"texels", {0.5, 0.25, 1.0}}};
+    const json document = {
+        {"textures", {texture}},
+        {"materials",
+         {{{"name", "lacquer"},
+           {"layers", {{{"kind", "coat"}}, {{"kind", "diffuse"}}}},
+           {"emission", {1, 1, 1}},
+           {"clearcoat", true},
+           {"textures",
+            {{"emission", "dots"}, {"clearcoat", "dots"}, {"clearcoat_roughness", "dots"}}}}}},
+        {"meshes", {{{"name", "panel"}, {"material", "lacquer"}, {"plane", {{"size", {1, 1}}}}}}},
+        {"instances", {{{"mesh", "panel"}}}}};
+    const Scene scene = parseSceneFile(document.dump(), "lacquer.json");
+    const Material& material = scene.materials.at(0);
+    EXPECT_TRUE(material.clearcoat);
+    EXPECT_EQ(material.textures.emission, 0);
+    EXPECT_EQ(material.textures.clearcoat, 0);
+    EXPECT_EQ(material.textures.clearcoatRoughness, 0);
+    const Scene again = parseSceneFile(formatSceneFile(scene), "again.json");
+    EXPECT_TRUE(again.materials.at(0).clearcoat);
+    for (const auto& [key, slot] : kTextureSlots)
+        EXPECT_EQ(again.materials.at(0).textures.*slot, material.textures.*slot) << key;
+
+    json unmarked = document;
+    unmarked["materials"][0].erase("clearcoat");
+    testing::expectInputError([&] { parseSceneFile(unmarked.dump(), "lacquer.json"); },
+                              {"lacquer.json: materials[0].textures: ", "\"clearcoat\": true"});
+    json bare = document;
+    bare["materials"][0]["layers"] = {{{"kind", "diffuse"}}};
+    testing::expectInputError([&] { parseSceneFile(bare.dump(), "lacquer.json"); },
+                              {"lacquer.json: materials[0].clearcoat: ", "needs a coat"});
 }
 
 } // namespace

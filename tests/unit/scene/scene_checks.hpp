@@ -45,9 +45,9 @@ inline void expectValidScene(const Scene& scene) {
         for (std::size_t i = 0; i + 1 < material.layers.size(); ++i)
             EXPECT_EQ(material.layers[i].kind, LayerKind::DielectricCoat) << material.name;
         EXPECT_NE(material.layers.back().kind, LayerKind::DielectricCoat) << material.name;
-        for (int texture : {material.textures.baseColor, material.textures.roughness,
-                            material.textures.metalness, material.textures.normal})
-            EXPECT_LT(texture, static_cast<int>(scene.textures.size())) << material.name;
+        for (const auto& [key, slot] : kTextureSlots)
+            EXPECT_LT(material.textures.*slot, static_cast<int>(scene.textures.size()))
+                << material.name << " " << key;
     }
     for (const TextureImage& texture : scene.textures)
         EXPECT_EQ(texture.texels.size(),

@@ -55,6 +55,20 @@ TEST(Bake, StackWithinTheLimitIsReturnedUnchanged) {
     EXPECT_EQ(scene::contentHash(a), scene::contentHash(b));
 }
 
+TEST(Bake, ATexturedClearcoatIsKeptAndAPlainOneFittedIntoAnUnmarkedCoat) {
+    scene::Material full = coatOverCoatOverDiffuse();
+    full.clearcoat = true;
+    full.textures.clearcoat = 1;
+    const BakeResult kept = bakeMaterial(full, {});
+    EXPECT_FALSE(kept.fitted) << "one fitted coat cannot follow the clearcoat's texture";
+    EXPECT_EQ(kept.layersAfter, 3u);
+    full.textures.clearcoat = -1;
+    const BakeResult fitted = bakeMaterial(full, {});
+    EXPECT_TRUE(fitted.fitted);
+    EXPECT_EQ(fitted.layersAfter, 2u);
+    EXPECT_FALSE(fitted.material.clearcoat) << "the fitted coat stands for both coats";
+}
+
 TEST(Bake, ThreeLayersBakeToTwoWithinTheMeasuredError) {
     const scene::Material full = coatOverCoatOverDiffuse();
     const BakeResult result = bakeMaterial(full, {});

@@ -1,0 +1,68 @@
+// The shared surface function (shading/surface.glsl, here in its C++ build) applies each
+// material texture to the parameter its slot names: emission, the clearcoat's coverage and
+// roughness, and the roughness texture to every layer but a clearcoat.
+#include "../accel/test_geometry.hpp"
+#include "reference/cpu_integrator.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace glint;
+
+namespace {
+
+// One quad whose material is clearcoat over a specular coat over a diffuse base: the roughness
+// and emission textures are a 1 x 1 texture of (0.5, 0.25, 0.75), the clearcoat's one of
+// (0.3, 0.6, 0.9).
+scene::Scene texturedLacquerQuad(bool clearcoat) {
+    scene::Scene s;
+    scene::Mesh quad = groundGrid(1, 2.0f);
+    for (const glm::vec3& p : quad.positions)
+        quad.uvs.emplace_back(p.x, p.z);
+    s.meshes = {quad};
+    scene::Material material;
+    material.layers.resize(3);
+    material.layers[0].kind = material.layers[1].kind = scene::LayerKind::DielectricCoat;
+    material.layers[0].roughness = 0.8f;
+    material.layers[0].coverage = 0.9f;
+    material.layers[1].roughness = 0.6f;
+    material.layers[2].roughness = 0.4f;
+    material.emission = glm::vec3(2.0f, 4.0f, 8.0f);
+    material.clearcoat = clearcoat;
+    scene::MaterialTextures& t = material.textures;
+    t.roughness = t.emission = 0;
+    if (clearcoat)
+        t.clearcoat = t.clearcoatRoughness = 1;
+    s.materials = {material};
+    s.textures = {{"texel", 1, 1, 3, false, {0.5f, 0.25f, 0.75f}},
+                  {"coat", 1, 1, 3, false, {0.3f, 0.6f, 0.9f}}};
+    s.instances = {{0, glm::mat4(1.0f)}};
+    return s;
+}
+
+shading::Surface surfaceOfQuad(const scene::Scene& scene) {
+    const reference::RenderScene prepared(scene);
+    return shading::surfaceOfTriangle(reference::viewOf(prepared), glm::vec3(0.0f, -1.0f, 0.0f), 0u,
+                                      glm::vec2(0.25f, 0.25f));
+}
+
+} // namespace
+
+TEST(SurfaceTextures, EmissionIsTheMaterialsTimesItsTexture) {
+    const shading::Surface s = surfaceOfQuad(texturedLacquerQuad(false));
+    EXPECT_EQ(s.emission, glm::vec3(1.0f, 1.0f, 6.0f));
+}
+
+TEST(SurfaceTextures, ClearcoatTexturesScaleTheClearcoatAndTheRoughnessTextureTheRest) {
+    // Green is the roughness channels', red the clearcoat coverage's.
+    const shading::Surface coated = surfaceOfQuad(texturedLacquerQuad(true));
+    EXPECT_FLOAT_EQ(coated.material.layers[0].parameters.w, 0.9f * 0.3f);
+    EXPECT_FLOAT_EQ(coated.material.layers[0].parameters.y, 0.8f * 0.6f)
+        << "by the clearcoat roughness texture alone";
+    EXPECT_FLOAT_EQ(coated.material.layers[1].parameters.y, 0.6f * 0.25f);
+    EXPECT_FLOAT_EQ(coated.material.layers[2].parameters.y, 0.4f * 0.25f);
+    // Not a clearcoat: the top coat is roughened like every layer and keeps its coverage.
+    const shading::Surface plain = surfaceOfQuad(texturedLacquerQuad(false));
+    EXPECT_FLOAT_EQ(plain.material.layers[0].parameters.w, 0.9f);
+    EXPECT_FLOAT_EQ(plain.material.layers[0].parameters.y, 0.8f * 0.25f);
+    EXPECT_FLOAT_EQ(plain.material.layers[1].parameters.y, 0.6f * 0.25f);
+}
