@@ -115,8 +115,8 @@ void shaderWriteBarrier(vk::CommandBuffer cmd) {
         vk::PipelineStageFlagBits2::eAllCommands,
         vk::AccessFlagBits2::eShaderStorageWrite | vk::AccessFlagBits2::eTransferWrite,
         vk::PipelineStageFlagBits2::eAllCommands,
-        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite |
-            vk::AccessFlagBits2::eTransferWrite);
+        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderSampledRead |
+            vk::AccessFlagBits2::eShaderStorageWrite | vk::AccessFlagBits2::eTransferWrite);
     cmd.pipelineBarrier2(vk::DependencyInfo({}, barrier));
 }
 

@@ -44,7 +44,8 @@ private:
     gpu::ComputePipeline pipeline_;
 };
 
-// A barrier from every earlier shader write and transfer to every later shader read and write.
+// A barrier from every earlier shader write and transfer to every later shader read (storage or
+// texel buffer) and write.
 void shaderWriteBarrier(vk::CommandBuffer cmd);
 
 } // namespace glint::accel

@@ -24,8 +24,8 @@ constexpr auto kStorage = vk::BufferUsageFlagBits::eStorageBuffer;
 
 gpu::PipelineInterface traceInterface(bool anyHit) {
     using T = vk::DescriptorType;
-    return {.bindings = {T::eStorageBuffer, T::eStorageBuffer, T::eStorageBuffer, T::eStorageBuffer,
-                         T::eStorageBuffer},
+    return {.bindings = {T::eUniformTexelBuffer, T::eUniformTexelBuffer, T::eStorageBuffer,
+                         T::eStorageBuffer, T::eStorageBuffer},
             .pushConstantBytes = 4,
             .specialization = {anyHit ? 1u : 0u}};
 }
@@ -34,13 +34,22 @@ gpu::PipelineInterface traceInterface(bool anyHit) {
 
 GpuRayTracer::GpuRayTracer(gpu::Context& gpu, const GpuBvh& bvh)
     : gpu_(gpu)
-    , nodes_(gpu::storageBufferWith(gpu, bvh.nodes))
-    , vertices_(gpu::storageBufferWith(gpu, bvh.vertices))
+    , nodes_(gpu::storageBufferWith(gpu, bvh.nodes, 0, gpu::kTexelBufferUsage))
+    , vertices_(gpu::storageBufferWith(gpu, bvh.vertices, 0, gpu::kTexelBufferUsage))
+    , nodeTexels_(gpu, nodes_, vk::Format::eR32G32B32A32Uint)
+    , vertexTexels_(gpu, vertices_, vk::Format::eR32G32B32A32Sfloat)
     , ids_(gpu::storageBufferWith(gpu, bvh.ids))
     , closest_(gpu, accel_trace_rays_comp, traceInterface(false))
     , any_(gpu, accel_trace_rays_comp, traceInterface(true)) {}
 
 GpuRayTracer::~GpuRayTracer() = default;
+
+std::uint32_t GpuRayTracer::subgroupSize() const {
+    return gpu_.physicalDevice()
+        .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>()
+        .get<vk::PhysicalDeviceSubgroupProperties>()
+        .subgroupSize;
+}
 
 TraceRun GpuRayTracer::trace(std::span<const shading::Ray> rays, TraceMode mode, int repetitions) {
     std::vector<RayRecord> rayRecords(rays.size());
@@ -63,8 +72,8 @@ TraceRun GpuRayTracer::trace(std::span<const shading::Ray> rays, TraceMode mode,
                 gpu::GpuProfiler::Scope scope(profiler, cmd, "trace");
                 pipeline.bind(cmd);
                 pipeline.pushDescriptors(cmd, gpu::DescriptorWrites()
-                                                  .storageBuffer(0, nodes_.handle())
-                                                  .storageBuffer(1, vertices_.handle())
+                                                  .texelBuffer(0, nodeTexels_.handle())
+                                                  .texelBuffer(1, vertexTexels_.handle())
                                                   .storageBuffer(2, ids_.handle())
                                                   .storageBuffer(3, rayBuffer.handle())
                                                   .storageBuffer(4, hitBuffer.handle()));

@@ -26,6 +26,8 @@ public:
     ~GpuRayTracer();
 
     TraceRun trace(std::span<const shading::Ray> rays, TraceMode mode, int repetitions = 1);
+    // The device's subgroup size: how many consecutive rays of `trace` step together.
+    std::uint32_t subgroupSize() const;
     // Moves the triangles of `bvh` (the tree this tracer was made with) to `moved` (the same
     // triangles elsewhere) and refits the uploaded tree on the GPU by `plan`; returns the GPU
     // time of each of `repetitions` refits, ms.
@@ -36,6 +38,8 @@ private:
     gpu::Context& gpu_;
     gpu::Buffer nodes_;
     gpu::Buffer vertices_;
+    gpu::TexelView nodeTexels_;
+    gpu::TexelView vertexTexels_;
     gpu::Buffer ids_;
     gpu::ComputePipeline closest_;
     gpu::ComputePipeline any_;

@@ -70,6 +70,34 @@ std::vector<shading::Ray> surfaceRays(const WorldTriangles& triangles, std::size
     return rays;
 }
 
+namespace {
+
+// The 9 low bits of v spread to every third bit.
+std::uint32_t spreadBits(std::uint32_t v) {
+    std::uint32_t spread = 0;
+    for (int bit = 0; bit < 9; ++bit)
+        spread |= ((v >> bit) & 1u) << (3 * bit);
+    return spread;
+}
+
+} // namespace
+
+std::vector<shading::Ray> coherenceSorted(std::vector<shading::Ray> rays,
+                                          const glm::vec3& boundsMin, const glm::vec3& boundsMax) {
+    const glm::vec3 scale = 511.0f / glm::max(boundsMax - boundsMin, glm::vec3(1e-20f));
+    auto key = [&](const shading::Ray& ray) {
+        const glm::uvec3 cell(glm::clamp((ray.origin - boundsMin) * scale, 0.0f, 511.0f));
+        const std::uint32_t octant = (ray.direction.x < 0.0f ? 1u : 0u) |
+                                     (ray.direction.y < 0.0f ? 2u : 0u) |
+                                     (ray.direction.z < 0.0f ? 4u : 0u);
+        return octant << 27 | spreadBits(cell.x) | spreadBits(cell.y) << 1 |
+               spreadBits(cell.z) << 2;
+    };
+    std::stable_sort(rays.begin(), rays.end(),
+                     [&](const shading::Ray& a, const shading::Ray& b) { return key(a) < key(b); });
+    return rays;
+}
+
 bool hitsAgree(const shading::Hit& a, const shading::Hit& b, float tolerance) {
     const bool aHit = a.instance != shading::kNoHit, bHit = b.instance != shading::kNoHit;
     if (aHit != bHit)

@@ -18,6 +18,12 @@ std::vector<shading::Ray> cameraRays(const scene::Camera& camera, std::size_t co
 std::vector<shading::Ray> surfaceRays(const WorldTriangles& triangles, std::size_t count,
                                       std::uint32_t seed);
 
+// The same rays reordered for coherence, as a pass could bin the rays it generates in bulk:
+// by direction octant, then by the Morton code of the origin on a 512^3 grid over the box
+// [boundsMin, boundsMax]. Neighbours in the result start near each other and point the same way.
+std::vector<shading::Ray> coherenceSorted(std::vector<shading::Ray> rays,
+                                          const glm::vec3& boundsMin, const glm::vec3& boundsMax);
+
 // Two tracers agree on a ray when both miss, or both hit the same triangle, or both hit with
 // distances within `tolerance` (an edge shared by two triangles may go either way).
 bool hitsAgree(const shading::Hit& a, const shading::Hit& b, float tolerance);

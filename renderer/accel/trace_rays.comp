@@ -31,8 +31,9 @@ void main() {
     Ray ray = Ray(rays[i].originTMin.xyz, rays[i].originTMin.w, rays[i].directionTMax.xyz,
                   rays[i].directionTMax.w);
     if (kAnyHit) {
-        bool blocked = traceAny(ray);
-        hits[i] = HitRecord(0.0, blocked ? 0u : kNoHit, 0u, 0u, vec2(0.0), vec2(0.0));
+        Hit hit = traverseBvh(ray, true); // traceAny, with the nodes it visited
+        hits[i] = HitRecord(0.0, hit.instance != kNoHit ? 0u : kNoHit, 0u, hit.nodesVisited,
+                            vec2(0.0), vec2(0.0));
     } else {
         Hit hit = traceClosest(ray);
         hits[i] = HitRecord(hit.t, hit.instance, hit.primitive, hit.nodesVisited,

@@ -50,10 +50,14 @@ struct SubsetResult {
     double gpuMs = 0.0;    // median over repetitions, GPU timestamps
     double embreeMs = 0.0; // median over repetitions, wall clock, all cores
     std::uint64_t nodesVisited = 0;
+    // Inner-node steps of whole subgroups: each subgroup of rays steps as often as its longest
+    // traversal needs, so nodesVisited / subgroupNodeSteps is the share of lanes doing work.
+    std::uint64_t subgroupNodeSteps = 0;
 
     void add(const SubsetResult& other) {
         rays += other.rays, agreeing += other.agreeing, gpuMs += other.gpuMs;
         embreeMs += other.embreeMs, nodesVisited += other.nodesVisited;
+        subgroupNodeSteps += other.subgroupNodeSteps;
     }
     json toJson() const {
         const double gpuRate = gpuMs > 0 ? rays / (gpuMs * 1e3) : 0.0;
@@ -63,9 +67,22 @@ struct SubsetResult {
                 {"gpu_mrays_per_s", gpuRate},
                 {"embree_mrays_per_s", embreeRate},
                 {"ratio", embreeRate > 0 ? gpuRate / embreeRate : 0.0},
-                {"gpu_nodes_per_ray", rays ? double(nodesVisited) / rays : 0.0}};
+                {"gpu_nodes_per_ray", rays ? double(nodesVisited) / rays : 0.0},
+                {"gpu_lane_utilization",
+                 subgroupNodeSteps ? double(nodesVisited) / double(subgroupNodeSteps) : 1.0}};
     }
 };
+
+std::uint64_t subgroupNodeSteps(const std::vector<shading::Hit>& hits, std::uint32_t subgroup) {
+    std::uint64_t steps = 0;
+    for (std::size_t first = 0; first < hits.size(); first += subgroup) {
+        std::uint32_t longest = 0;
+        for (std::size_t i = first; i < std::min(hits.size(), first + subgroup); ++i)
+            longest = std::max(longest, hits[i].nodesVisited);
+        steps += std::uint64_t(longest) * subgroup;
+    }
+    return steps;
+}
 
 SubsetResult compareClosest(accel::GpuRayTracer& gpu, const accel::EmbreeScene& embree,
                             const std::vector<shading::Ray>& rays, float tolerance,
@@ -79,6 +96,7 @@ SubsetResult compareClosest(accel::GpuRayTracer& gpu, const accel::EmbreeScene& 
         result.agreeing += accel::hitsAgree(run.hits[i], reference[i], tolerance);
         result.nodesVisited += run.hits[i].nodesVisited;
     }
+    result.subgroupNodeSteps = subgroupNodeSteps(run.hits, gpu.subgroupSize());
     result.gpuMs = median(run.gpuMs);
     return result;
 }
@@ -90,8 +108,11 @@ SubsetResult compareAny(accel::GpuRayTracer& gpu, const accel::EmbreeScene& embr
     const accel::TraceRun run = gpu.trace(rays, accel::TraceMode::Any, repetitions);
     std::vector<std::uint8_t> occluded(rays.size());
     result.embreeMs = medianWallMs(repetitions, [&] { embree.occludedAll(rays, occluded); });
-    for (std::size_t i = 0; i < rays.size(); ++i)
+    for (std::size_t i = 0; i < rays.size(); ++i) {
         result.agreeing += (run.hits[i].instance != shading::kNoHit) == (occluded[i] != 0);
+        result.nodesVisited += run.hits[i].nodesVisited;
+    }
+    result.subgroupNodeSteps = subgroupNodeSteps(run.hits, gpu.subgroupSize());
     result.gpuMs = median(run.gpuMs);
     return result;
 }
@@ -136,6 +157,11 @@ void run(const TraceTestOptions& options) {
         compareClosest(tracer, embree, coherentRays, tolerance, options.repetitions);
     const SubsetResult incoherent =
         compareClosest(tracer, embree, incoherentRays, tolerance, options.repetitions);
+    // What binning would buy: the incoherent rays in coherenceSorted order (not in "all").
+    const SubsetResult binned = compareClosest(
+        tracer, embree,
+        accel::coherenceSorted(incoherentRays, scene.worldBounds().min, scene.worldBounds().max),
+        tolerance, options.repetitions);
     SubsetResult all = coherent;
     all.add(incoherent);
     // Shadow-style rays: the incoherent rays cut to a tenth of the scene's extent.
@@ -151,6 +177,7 @@ void run(const TraceTestOptions& options) {
     result["repetitions"] = options.repetitions;
     result["coherent"] = coherent.toJson();
     result["incoherent"] = incoherent.toJson();
+    result["incoherent_binned"] = binned.toJson();
     result["any_hit"] = any.toJson();
     result["device"] = deviceJson(context.info());
     result["bvh"] = {{"nodes", bvh.stats.nodes},
@@ -167,7 +194,9 @@ void run(const TraceTestOptions& options) {
         auto line = [](const char* label, const json& j) {
             std::cout << label << ": " << j["rays"] << " rays, agree " << j["agree_fraction"]
                       << ", GPU " << j["gpu_mrays_per_s"] << " Mrays/s, Embree "
-                      << j["embree_mrays_per_s"] << " Mrays/s, ratio " << j["ratio"] << "\n";
+                      << j["embree_mrays_per_s"] << " Mrays/s, ratio " << j["ratio"]
+                      << ", nodes per ray " << j["gpu_nodes_per_ray"] << ", lane utilization "
+                      << j["gpu_lane_utilization"] << "\n";
         };
         std::cout << options.scene << ": " << triangles.size() << " triangles, BVH "
                   << bvh.stats.nodes << " nodes, depth " << bvh.stats.depth << ", built in "
@@ -175,6 +204,7 @@ void run(const TraceTestOptions& options) {
         line("all", result);
         line("coherent", result["coherent"]);
         line("incoherent", result["incoherent"]);
+        line("incoherent, binned", result["incoherent_binned"]);
         line("any-hit", result["any_hit"]);
         if (options.time)
             std::cout << "refitted to t = " << *options.time << " s: " << refit["refitted_nodes"]
@@ -184,6 +214,7 @@ void run(const TraceTestOptions& options) {
                       << refit["rebuild_ms"] << " ms (host)\n";
     }
     const double worst = std::min({result["agree_fraction"].get<double>(),
+                                   result["incoherent_binned"]["agree_fraction"].get<double>(),
                                    result["any_hit"]["agree_fraction"].get<double>()});
     if (worst < options.minAgreement)
         throw CheckFailed("GPU and Embree agree on " + std::to_string(worst) +

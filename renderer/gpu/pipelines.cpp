@@ -40,6 +40,13 @@ DescriptorWrites& DescriptorWrites::storageBuffer(std::uint32_t binding, vk::Buf
     return *this;
 }
 
+DescriptorWrites& DescriptorWrites::texelBuffer(std::uint32_t binding, vk::BufferView view) {
+    texelViews_.push_back(view);
+    writes_.emplace_back(nullptr, binding, 0, 1, vk::DescriptorType::eUniformTexelBuffer, nullptr,
+                         nullptr, &texelViews_.back());
+    return *this;
+}
+
 Pipeline::Pipeline(Context& context, const PipelineInterface& interface,
                    vk::ShaderStageFlags stages, vk::PipelineBindPoint bindPoint)
     : context_(&context)

@@ -25,11 +25,14 @@ public:
     DescriptorWrites& storageBuffer(std::uint32_t binding, vk::Buffer buffer,
                                     vk::DeviceSize range = VK_WHOLE_SIZE);
 
+    DescriptorWrites& texelBuffer(std::uint32_t binding, vk::BufferView view);
+
     const std::vector<vk::WriteDescriptorSet>& writes() const { return writes_; }
 
 private:
     std::deque<vk::DescriptorImageInfo> images_;
     std::deque<vk::DescriptorBufferInfo> buffers_;
+    std::deque<vk::BufferView> texelViews_;
     std::vector<vk::WriteDescriptorSet> writes_;
 };
 

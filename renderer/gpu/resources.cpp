@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace glint::gpu {
 
@@ -63,6 +64,24 @@ Buffer::~Buffer() {
     buffer_.clear();
     context_->memory().free(allocation_);
 }
+
+namespace {
+
+vk::raii::BufferView createTexelView(Context& context, const Buffer& buffer, vk::Format format) {
+    constexpr vk::DeviceSize kTexelBytes = 16;
+    const vk::DeviceSize texels = buffer.size() / kTexelBytes;
+    if (buffer.size() % kTexelBytes != 0 || texels > context.limits().maxTexelBufferElements)
+        throw std::runtime_error("a texel buffer of " + std::to_string(buffer.size()) +
+                                 " bytes is not 16-byte texels within the device's limit of " +
+                                 std::to_string(context.limits().maxTexelBufferElements));
+    return vk::raii::BufferView(
+        context.device(), vk::BufferViewCreateInfo({}, buffer.handle(), format, 0, VK_WHOLE_SIZE));
+}
+
+} // namespace
+
+TexelView::TexelView(Context& context, const Buffer& buffer, vk::Format format)
+    : view_(createTexelView(context, buffer, format)) {}
 
 Texture::Texture(Context& context, vk::Extent2D extent, vk::Format format,
                  vk::ImageUsageFlags usage)

@@ -42,6 +42,25 @@ private:
     Allocation allocation_;
 };
 
+// A buffer of 16-byte elements read as a uniform texel buffer (GLSL `usamplerBuffer` or
+// `samplerBuffer` with texelFetch). lavapipe turns a storage-buffer load into a loop over the SIMD
+// lanes with a bounds check per lane and word, but a texel fetch into one vector gather: about 3x
+// cheaper for the divergent loads of BVH traversal and texture lookups. The buffer needs
+// kTexelBufferUsage; the view covers all of it.
+inline constexpr vk::BufferUsageFlags kTexelBufferUsage =
+    vk::BufferUsageFlagBits::eUniformTexelBuffer;
+
+class TexelView {
+public:
+    // `format` is a 4 x 32-bit format (eR32G32B32A32Uint or eR32G32B32A32Sfloat).
+    TexelView(Context& context, const Buffer& buffer, vk::Format format);
+
+    vk::BufferView handle() const { return *view_; }
+
+private:
+    vk::raii::BufferView view_;
+};
+
 struct ImageState {
     vk::ImageLayout layout = vk::ImageLayout::eUndefined;
     vk::PipelineStageFlags2 stage = vk::PipelineStageFlagBits2::eNone;
@@ -95,12 +114,15 @@ void uploadToBuffer(Context& context, const Buffer& destination, std::span<const
 
 // A DeviceLocal storage buffer (also a transfer destination) holding `data`, with room for
 // `capacity` elements when that is more, and at least 16 bytes (a buffer may not be empty).
+// `extraUsage` adds usages, such as a texel buffer's (see TexelView).
 template <typename T>
-Buffer storageBufferWith(Context& context, const std::vector<T>& data, std::size_t capacity = 0) {
+Buffer storageBufferWith(Context& context, const std::vector<T>& data, std::size_t capacity = 0,
+                         vk::BufferUsageFlags extraUsage = {}) {
     const std::size_t bytes =
         std::max<std::size_t>(std::max(data.size(), capacity) * sizeof(T), 16);
     Buffer buffer(context, bytes,
-                  vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                  vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst |
+                      extraUsage,
                   MemoryUse::DeviceLocal);
     if (!data.empty())
         uploadToBuffer(context, buffer, std::as_bytes(std::span(data)));

@@ -7,9 +7,9 @@ add_library(glint_gpu_scene STATIC gpu_scene.cpp)
 target_link_libraries(glint_gpu_scene PUBLIC glint_accel glint_scene_data glint_gpu PRIVATE glint_warnings)
 
 # What passes share while recording (pass.hpp): declared targets, frame constants, bindings,
-# compute stages.
+# compute stages, pixel lists.
 add_library(glint_frame_resources STATIC frame_resources.cpp frame_targets.cpp pass_io.cpp
-                                         compute_stage.cpp)
+                                         compute_stage.cpp pixel_list.cpp)
 target_link_libraries(glint_frame_resources PUBLIC glint_gpu_scene glint_pipeline_settings
                       glint_image PRIVATE glint_warnings)
 

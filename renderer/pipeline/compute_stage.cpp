@@ -11,6 +11,7 @@ gpu::PipelineInterface stageInterface(std::size_t targets, const StageOptions& o
     if (options.frame == FrameBinding::Scene)
         types = FrameResources::frameBindingTypes();
     types.insert(types.end(), targets + options.ownImages, vk::DescriptorType::eStorageImage);
+    types.insert(types.end(), options.ownBuffers, vk::DescriptorType::eStorageBuffer);
     return {.bindings = types,
             .pushConstantBytes = options.pushConstantBytes,
             .specialization = options.specialization};
@@ -26,12 +27,16 @@ ComputeStage::ComputeStage(gpu::Context& gpu, std::span<const std::uint32_t> spi
 
 void ComputeStage::record(PassContext& context, const std::vector<std::string>& targets,
                           std::initializer_list<gpu::Texture*> ownImages,
-                          std::span<const std::byte> constants, vk::Extent2D extent) const {
-    if (targets.size() != targets_.size() || ownImages.size() != options_.ownImages)
+                          std::initializer_list<vk::Buffer> ownBuffers,
+                          std::span<const std::byte> constants, const Grid& grid) const {
+    if (targets.size() != targets_.size() || ownImages.size() != options_.ownImages ||
+        ownBuffers.size() != options_.ownBuffers)
         throw std::logic_error("a compute stage binds " + std::to_string(targets_.size()) +
-                               " targets and " + std::to_string(options_.ownImages) +
-                               " own images, not " + std::to_string(targets.size()) + " and " +
-                               std::to_string(ownImages.size()));
+                               " targets, " + std::to_string(options_.ownImages) +
+                               " own images and " + std::to_string(options_.ownBuffers) +
+                               " own buffers, not " + std::to_string(targets.size()) + ", " +
+                               std::to_string(ownImages.size()) + " and " +
+                               std::to_string(ownBuffers.size()));
     std::vector<gpu::Texture*> images;
     for (const std::string& name : targets)
         images.push_back(&context.target(name));
@@ -46,11 +51,16 @@ void ComputeStage::record(PassContext& context, const std::vector<std::string>& 
     }
     for (gpu::Texture* image : images)
         writes.storageImage(binding++, image->view());
+    for (vk::Buffer buffer : ownBuffers)
+        writes.storageBuffer(binding++, buffer);
     pipeline_.bind(context.cmd);
     pipeline_.pushDescriptors(context.cmd, writes);
     if (!constants.empty())
         pipeline_.pushConstantBytes(context.cmd, constants);
-    pipeline_.dispatch2D(context.cmd, extent.width, extent.height);
+    if (grid.indirect)
+        context.cmd.dispatchIndirect(grid.indirect, 0);
+    else
+        pipeline_.dispatch2D(context.cmd, grid.extent.width, grid.extent.height);
 }
 
 void beginRaster(vk::CommandBuffer cmd, gpu::Texture& color,

@@ -5,6 +5,7 @@
 // batched barrier, pushes the constants and dispatches over the given extent.
 
 #include "pipeline/pass.hpp"
+#include "pipeline/pixel_list.hpp"
 
 #include <optional>
 #include <span>
@@ -24,6 +25,8 @@ struct StageOptions {
     // Images the pass owns that are not frame targets (a shadow map sized by a setting), bound
     // after the named targets.
     std::uint32_t ownImages = 0;
+    // Storage buffers the pass owns (a PixelList), bound after the own images.
+    std::uint32_t ownBuffers = 0;
 };
 
 class ComputeStage {
@@ -33,23 +36,39 @@ public:
 
     template <typename Constants>
     void dispatch(PassContext& context, const Constants& constants, vk::Extent2D extent,
-                  std::initializer_list<gpu::Texture*> ownImages = {}) const {
-        record(context, targets_, ownImages, std::as_bytes(std::span(&constants, 1)), extent);
+                  std::initializer_list<gpu::Texture*> ownImages = {},
+                  std::initializer_list<vk::Buffer> ownBuffers = {}) const {
+        record(context, targets_, ownImages, ownBuffers, std::as_bytes(std::span(&constants, 1)),
+               {extent});
     }
-    void dispatch(PassContext& context, vk::Extent2D extent) const {
-        record(context, targets_, {}, {}, extent);
+    void dispatch(PassContext& context, vk::Extent2D extent,
+                  std::initializer_list<vk::Buffer> ownBuffers = {}) const {
+        record(context, targets_, {}, ownBuffers, {}, {extent});
     }
     // The same stage over other targets (as many as declared): ping-pong iterations.
     template <typename Constants>
     void dispatchOver(PassContext& context, const std::vector<std::string>& targets,
                       const Constants& constants, vk::Extent2D extent) const {
-        record(context, targets, {}, std::as_bytes(std::span(&constants, 1)), extent);
+        record(context, targets, {}, {}, std::as_bytes(std::span(&constants, 1)), {extent});
+    }
+    // One invocation per pixel of `list` (local size 64 x 1), by an indirect dispatch; the list
+    // is bound as the stage's last own buffer.
+    template <typename Constants>
+    void dispatchOverList(PassContext& context, const Constants& constants,
+                          const PixelList& list) const {
+        record(context, targets_, {}, {list.buffer()}, std::as_bytes(std::span(&constants, 1)),
+               {.indirect = list.buffer()});
     }
 
 private:
+    struct Grid {
+        vk::Extent2D extent{};         // 8 x 8 workgroups over it, or
+        vk::Buffer indirect = nullptr; // the workgroup counts at offset 0 of this buffer
+    };
     void record(PassContext& context, const std::vector<std::string>& targets,
                 std::initializer_list<gpu::Texture*> ownImages,
-                std::span<const std::byte> constants, vk::Extent2D extent) const;
+                std::initializer_list<vk::Buffer> ownBuffers, std::span<const std::byte> constants,
+                const Grid& grid) const;
 
     std::vector<std::string> targets_;
     StageOptions options_;

@@ -81,31 +81,44 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
     const std::size_t rebuilt = scene.hasMotion() ? triangles.size() : 0;
     if (scene.hasMotion())
         moving_ = movingGeometry(scene, data, bvh);
-    // Order = binding order in gpu_scene_bindings.glsl (SceneBuffer).
-    buffers_.push_back(gpu::storageBufferWith(gpu, bvh.nodes, shading::kBvhNodeWords * rebuilt));
-    buffers_.push_back(gpu::storageBufferWith(gpu, bvh.vertices, 3 * rebuilt));
-    buffers_.push_back(gpu::storageBufferWith(gpu, bvh.ids, rebuilt));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.triangles));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.instanceFirstTriangle));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.materials));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.materialTextures));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.textures));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.texels));
-    buffers_.push_back(gpu::storageBufferWith(gpu, data.localLights));
-    buffers_.push_back(gpu::storageBufferWith(gpu, std::vector<shading::SceneLights>{data.lights}));
-    buffers_.push_back(gpu::storageBufferWith(
-        gpu, std::vector<glm::mat4>(scene.instances.size(), glm::mat4(1.0f))));
+    // Order = binding order in gpu_scene_bindings.glsl (SceneBuffer). Every buffer may be
+    // viewed as texels (kTexelBuffers lists those that are).
+    auto add = [&](const auto& contents, std::size_t capacity = 0) {
+        buffers_.push_back(gpu::storageBufferWith(gpu, contents, capacity, gpu::kTexelBufferUsage));
+    };
+    add(bvh.nodes, shading::kBvhNodeWords * rebuilt);
+    add(bvh.vertices, 3 * rebuilt);
+    add(bvh.ids, rebuilt);
+    add(data.triangles);
+    add(data.instanceFirstTriangle);
+    add(data.materials);
+    add(data.materialTextures);
+    add(data.textures);
+    add(data.texels);
+    add(data.localLights);
+    add(std::vector<shading::SceneLights>{data.lights});
+    add(std::vector<glm::mat4>(scene.instances.size(), glm::mat4(1.0f)));
+    texelViews_.resize(buffers_.size());
+    for (const auto& [which, format] : kTexelBuffers)
+        texelViews_[static_cast<std::uint32_t>(which)].emplace(gpu, buffer(which), format);
 }
 
 void GpuScene::bind(gpu::DescriptorWrites& writes, std::uint32_t first) const {
-    for (std::uint32_t i = 0; i < buffers_.size(); ++i)
-        writes.storageBuffer(first + i, buffers_[i].handle());
+    for (std::uint32_t i = 0; i < buffers_.size(); ++i) {
+        if (texelViews_[i])
+            writes.texelBuffer(first + i, texelViews_[i]->handle());
+        else
+            writes.storageBuffer(first + i, buffers_[i].handle());
+    }
     writes.storageBuffer(first + static_cast<std::uint32_t>(buffers_.size()),
                          rayCounters_.handle());
 }
 
 std::vector<vk::DescriptorType> GpuScene::bindingTypes() {
-    return std::vector<vk::DescriptorType>(kBindingCount, vk::DescriptorType::eStorageBuffer);
+    std::vector<vk::DescriptorType> types(kBindingCount, vk::DescriptorType::eStorageBuffer);
+    for (std::uint32_t i = 0; i + 1 < kBindingCount; ++i) // the last one: the ray counters
+        types[i] = descriptorTypeOf(SceneBuffer(i));
+    return types;
 }
 
 } // namespace glint

@@ -1,10 +1,10 @@
 #pragma once
 // A scene on the GPU: the BVH (accel/bvh.hpp) and the shared integrator's scene data
-// (shading/scene_data.hpp) in storage buffers, bound at consecutive bindings as
-// pipeline/gpu_scene_bindings.glsl declares them, each instance's motion since the previous
-// frame, and the ray counters that every traversal in a shader adds to (rays traced, BVH inner
-// nodes visited: two 64-bit counts as 32-bit word pairs). The buffers hold the scene at time 0;
-// the accel.update pass moves the moving instances (passes/accel_update/).
+// (shading/scene_data.hpp) in buffers (descriptorTypeOf says how each is bound), at consecutive
+// bindings as pipeline/gpu_scene_bindings.glsl declares them, each instance's motion since the
+// previous frame, and the ray counters that every traversal in a shader adds to (rays traced, BVH
+// inner nodes visited: two 64-bit counts as 32-bit word pairs). The buffers hold the scene at time
+// 0; the accel.update pass moves the moving instances (passes/accel_update/).
 
 #include "accel/bvh.hpp"
 #include "accel/bvh_refit.hpp"
@@ -12,7 +12,9 @@
 #include "gpu/resources.hpp"
 #include "shading/scene_data.hpp"
 
+#include <array>
 #include <optional>
+#include <utility>
 
 namespace glint {
 
@@ -40,6 +42,28 @@ enum class SceneBuffer : std::uint32_t {
     Lights,
     InstanceMotion, // per instance: mat4 from this frame's world position to the previous one's
 };
+
+// The buffers the shaders read as texel buffers (gpu::TexelView): those of the traversal, the hit
+// shading and the texture lookups, whose loads diverge. The rest are storage buffers.
+inline constexpr std::array<std::pair<SceneBuffer, vk::Format>, 8> kTexelBuffers{{
+    {SceneBuffer::BvhNodes, vk::Format::eR32G32B32A32Uint},
+    {SceneBuffer::BvhVertices, vk::Format::eR32G32B32A32Sfloat},
+    {SceneBuffer::Triangles, vk::Format::eR32G32B32A32Sfloat},
+    {SceneBuffer::Materials, vk::Format::eR32G32B32A32Sfloat},
+    {SceneBuffer::MaterialTextures, vk::Format::eR32G32B32A32Uint},
+    {SceneBuffer::Textures, vk::Format::eR32G32B32A32Uint},
+    {SceneBuffer::Texels, vk::Format::eR32G32B32A32Sfloat},
+    {SceneBuffer::LocalLights, vk::Format::eR32G32B32A32Sfloat},
+}};
+
+// Texel buffers as kTexelBuffers lists them, the rest storage buffers. (Uniform buffers are no
+// faster: on lavapipe, binding one made the frame's passes up to 4x slower.)
+constexpr vk::DescriptorType descriptorTypeOf(SceneBuffer which) {
+    for (const auto& texel : kTexelBuffers)
+        if (texel.first == which)
+            return vk::DescriptorType::eUniformTexelBuffer;
+    return vk::DescriptorType::eStorageBuffer;
+}
 
 class GpuScene {
 public:
@@ -85,6 +109,7 @@ private:
     bool allLambertian_ = true;
     bool hasGlass_ = false, hasTranslucent_ = false;
     std::vector<gpu::Buffer> buffers_;
+    std::vector<std::optional<gpu::TexelView>> texelViews_; // per buffer, for kTexelBuffers
     gpu::Buffer rayCounters_;
     std::optional<MovingGeometry> moving_;
 };

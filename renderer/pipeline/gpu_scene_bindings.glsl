@@ -9,13 +9,16 @@
 #include "shading/material.glsl"
 #include "shading/scene_layout.glsl"
 
-layout(binding = GLINT_SCENE_BINDING + 3, std430) readonly buffer SceneTriangles { TriangleData sceneTriangles[]; };
+// Bindings 0, 1 (the BVH's), 3, 5, 6, 7, 8 and 9 are texel buffers (GpuScene's kTexelBuffers):
+// lavapipe gathers a texel fetch but loops over the lanes for a storage-buffer load. Their records
+// are read one 16-byte texel at a time; the compiler drops the fetches of unused members.
+layout(binding = GLINT_SCENE_BINDING + 3) uniform samplerBuffer sceneTriangles;
 layout(binding = GLINT_SCENE_BINDING + 4, std430) readonly buffer SceneInstances { uint sceneInstanceFirst[]; };
-layout(binding = GLINT_SCENE_BINDING + 5, std430) readonly buffer SceneMaterials { Material sceneMaterials[]; };
-layout(binding = GLINT_SCENE_BINDING + 6, std430) readonly buffer SceneMaterialTextures { MaterialTextures sceneMaterialTextures[]; };
-layout(binding = GLINT_SCENE_BINDING + 7, std430) readonly buffer SceneTextures { TextureInfo sceneTextures[]; };
-layout(binding = GLINT_SCENE_BINDING + 8, std430) readonly buffer SceneTexels { vec4 sceneTexels[]; };
-layout(binding = GLINT_SCENE_BINDING + 9, std430) readonly buffer SceneLocalLights { LocalLight sceneLocalLights[]; };
+layout(binding = GLINT_SCENE_BINDING + 5) uniform samplerBuffer sceneMaterials;
+layout(binding = GLINT_SCENE_BINDING + 6) uniform usamplerBuffer sceneMaterialTextures;
+layout(binding = GLINT_SCENE_BINDING + 7) uniform usamplerBuffer sceneTextures;
+layout(binding = GLINT_SCENE_BINDING + 8) uniform samplerBuffer sceneTexels;
+layout(binding = GLINT_SCENE_BINDING + 9) uniform samplerBuffer sceneLocalLights;
 layout(binding = GLINT_SCENE_BINDING + 10, std430) readonly buffer SceneLightData { SceneLights sceneLights; };
 // 64-bit counts as (low, high) words: rays traced, then BVH inner nodes visited.
 // Per instance: from this frame's world space to where the same point of the instance was in the
@@ -23,16 +26,52 @@ layout(binding = GLINT_SCENE_BINDING + 10, std430) readonly buffer SceneLightDat
 layout(binding = GLINT_SCENE_BINDING + 11, std430) readonly buffer SceneInstanceMotion { mat4 sceneToPreviousFrame[]; };
 layout(binding = GLINT_SCENE_BINDING + 12, std430) buffer SceneRayCounters { uint sceneRayCounters[4]; };
 
+TriangleData sceneTriangle(uint i) {
+    int at = int(i * kTriangleDataTexels);
+    return TriangleData(texelFetch(sceneTriangles, at), texelFetch(sceneTriangles, at + 1),
+                        texelFetch(sceneTriangles, at + 2), texelFetch(sceneTriangles, at + 3),
+                        texelFetch(sceneTriangles, at + 4), texelFetch(sceneTriangles, at + 5),
+                        texelFetch(sceneTriangles, at + 6), texelFetch(sceneTriangles, at + 7),
+                        texelFetch(sceneTriangles, at + 8), texelFetch(sceneTriangles, at + 9));
+}
+
+Material sceneMaterial(uint i) {
+    int at = int(i * kMaterialTexels);
+    Material m;
+    for (int l = 0; l < int(kMaxLayers); ++l) {
+        m.layers[l].color = texelFetch(sceneMaterials, at + 4 * l);
+        m.layers[l].conductorK = texelFetch(sceneMaterials, at + 4 * l + 1);
+        m.layers[l].parameters = texelFetch(sceneMaterials, at + 4 * l + 2);
+        m.layers[l].base = texelFetch(sceneMaterials, at + 4 * l + 3);
+    }
+    m.emission = texelFetch(sceneMaterials, at + 4 * int(kMaxLayers));
+    m.info = texelFetch(sceneMaterials, at + 4 * int(kMaxLayers) + 1);
+    return m;
+}
+
+MaterialTextures sceneMaterialTexturesAt(uint i) {
+    int at = int(i * kMaterialTexturesTexels);
+    return MaterialTextures(ivec4(texelFetch(sceneMaterialTextures, at)),
+                            ivec4(texelFetch(sceneMaterialTextures, at + 1)),
+                            uintBitsToFloat(texelFetch(sceneMaterialTextures, at + 2)));
+}
+
+LocalLight sceneLocalLight(uint i) {
+    int at = int(i * kLocalLightTexels);
+    return LocalLight(texelFetch(sceneLocalLights, at), texelFetch(sceneLocalLights, at + 1),
+                      texelFetch(sceneLocalLights, at + 2), texelFetch(sceneLocalLights, at + 3));
+}
+
 #define GLINT_SCENE_PARAMS
 #define GLINT_SCENE_ARGS
 #define GLINT_INSTANCE_FIRST_TRIANGLE(i) sceneInstanceFirst[i]
-#define GLINT_TRIANGLE(i) sceneTriangles[i]
-#define GLINT_MATERIAL(i) sceneMaterials[i]
-#define GLINT_MATERIAL_TEXTURES(i) sceneMaterialTextures[i]
-#define GLINT_TEXTURE_INFO(i) sceneTextures[i]
-#define GLINT_TEXEL(i) sceneTexels[i]
+#define GLINT_TRIANGLE(i) sceneTriangle(i)
+#define GLINT_MATERIAL(i) sceneMaterial(i)
+#define GLINT_MATERIAL_TEXTURES(i) sceneMaterialTexturesAt(i)
+#define GLINT_TEXTURE_INFO(i) TextureInfo(texelFetch(sceneTextures, int(i)))
+#define GLINT_TEXEL(i) texelFetch(sceneTexels, int(i))
 #define GLINT_LIGHTS() sceneLights
-#define GLINT_LOCAL_LIGHT(i) sceneLocalLights[i]
+#define GLINT_LOCAL_LIGHT(i) sceneLocalLight(i)
 
 // The traversal skips hits where an alpha mask or blend leaves no surface.
 #include "shading/alpha_mask.glsl"

@@ -24,12 +24,20 @@
 
 GLINT_SHADING_BEGIN
 
-// Per-ray constants of the watertight test (Woop, Benthin and Wald, JCGT 2013): the axis of
-// largest direction magnitude becomes z, and a shear maps the ray onto +z.
+// Per-ray constants of the watertight test (Woop, Benthin and Wald, JCGT 2013): the axis kz of
+// largest direction magnitude becomes z, and a shear maps the ray onto +z. The permutation and
+// shear are kept as three rows, x' = p[kx] - Sx p[kz], y' = p[ky] - Sy p[kz], z' = Sz p[kz], so a
+// vertex is transformed by three dot products instead of per-lane component indexing (which
+// SIMD compilers turn into selects or memory); the products with the rows' zeros are exact.
 struct RayShear {
-    ivec3 axes;
-    vec3 shear;
+    vec3 rowX;
+    vec3 rowY;
+    vec3 rowZ;
 };
+
+GLINT_FN vec3 axisVector(int axis) {
+    return vec3(axis == 0 ? 1.0f : 0.0f, axis == 1 ? 1.0f : 0.0f, axis == 2 ? 1.0f : 0.0f);
+}
 
 GLINT_FN RayShear makeRayShear(IN(vec3) direction) {
     vec3 a = abs(direction);
@@ -41,10 +49,11 @@ GLINT_FN RayShear makeRayShear(IN(vec3) direction) {
         kx = ky;
         ky = swap;
     }
+    vec3 ez = axisVector(kz);
     RayShear s;
-    s.axes = ivec3(kx, ky, kz);
-    s.shear = vec3(direction[kx] / direction[kz], direction[ky] / direction[kz],
-                   1.0f / direction[kz]);
+    s.rowX = axisVector(kx) - (direction[kx] / direction[kz]) * ez;
+    s.rowY = axisVector(ky) - (direction[ky] / direction[kz]) * ez;
+    s.rowZ = (1.0f / direction[kz]) * ez;
     return s;
 }
 
@@ -56,12 +65,9 @@ GLINT_FN bool intersectTriangle(IN(vec3) origin, IN(RayShear) s, IN(vec3) p0, IN
     vec3 a = p0 - origin;
     vec3 b = p1 - origin;
     vec3 c = p2 - origin;
-    float ax = a[s.axes.x] - s.shear.x * a[s.axes.z];
-    float ay = a[s.axes.y] - s.shear.y * a[s.axes.z];
-    float bx = b[s.axes.x] - s.shear.x * b[s.axes.z];
-    float by = b[s.axes.y] - s.shear.y * b[s.axes.z];
-    float cx = c[s.axes.x] - s.shear.x * c[s.axes.z];
-    float cy = c[s.axes.y] - s.shear.y * c[s.axes.z];
+    float ax = dot(s.rowX, a), ay = dot(s.rowY, a);
+    float bx = dot(s.rowX, b), by = dot(s.rowY, b);
+    float cx = dot(s.rowX, c), cy = dot(s.rowY, c);
     float u = cx * by - cy * bx;
     float v = ax * cy - ay * cx;
     float w = bx * ay - by * ax;
@@ -70,9 +76,7 @@ GLINT_FN bool intersectTriangle(IN(vec3) origin, IN(RayShear) s, IN(vec3) p0, IN
     float determinant = u + v + w;
     if (determinant == 0.0f)
         return false;
-    float t = (u * s.shear.z * a[s.axes.z] + v * s.shear.z * b[s.axes.z] +
-               w * s.shear.z * c[s.axes.z]) /
-              determinant;
+    float t = (u * dot(s.rowZ, a) + v * dot(s.rowZ, b) + w * dot(s.rowZ, c)) / determinant;
     if (!(t > tMin && t < tMax))
         return false;
     tHit = t;

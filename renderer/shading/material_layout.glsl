@@ -29,6 +29,7 @@ struct Material {       // std430: kMaxLayers * 64 + 32 bytes
     vec4 emission;      // rgb emitted radiance
     vec4 info;          // x: layer count (float), yzw unused
 };
+const uint kMaterialTexels = 4u * kMaxLayers + 2u; // vec4s per Material
 
 GLINT_FN uint layerCount(IN(Material) m) {
     return uint(clamp(m.info.x, 1.0f, float(kMaxLayers)) + 0.5f);

@@ -13,6 +13,11 @@ static_assert(sizeof(TriangleData) == 160 && sizeof(MaterialTextures) == 48 &&
                   sizeof(TextureInfo) == 16 && sizeof(LocalLight) == 64 &&
                   sizeof(SceneLights) == 144,
               "must match the std430 layouts of scene_layout.glsl");
+static_assert(sizeof(TriangleData) == kTriangleDataTexels * 16 &&
+                  sizeof(Material) == kMaterialTexels * 16 &&
+                  sizeof(MaterialTextures) == kMaterialTexturesTexels * 16 &&
+                  sizeof(LocalLight) == kLocalLightTexels * 16,
+              "the texel buffers read these records as whole vec4s");
 
 namespace {
 

@@ -21,6 +21,7 @@ struct TriangleData {
     vec4 tangent2;
     vec4 info;      // x: material index, y: its LocalLight index or -1, z: instance index
 };
+const uint kTriangleDataTexels = 10u; // vec4s per TriangleData
 
 struct MaterialTextures {
     ivec4 textures; // baseColor, roughness, metalness, normal: texture index or -1
@@ -29,6 +30,7 @@ struct MaterialTextures {
     vec4 options; // x: normal scale, y: 1 if double sided, z: alpha cutoff (0: opaque, -1:
                   // blend), w: alpha factor
 };
+const uint kMaterialTexturesTexels = 3u; // 16-byte texels per MaterialTextures
 
 struct TextureInfo {
     uvec4 placement; // x: first texel, y: width, z: height
@@ -50,6 +52,7 @@ struct LocalLight {
     vec4 axis;     // spot, directional: unit direction the light travels; w: cos of the outer
                    // cone (spot)
 };
+const uint kLocalLightTexels = 4u; // vec4s per LocalLight
 
 struct SceneLights {
     vec4 sunDirection;   // xyz: unit direction to the sun; w: cos of its angular radius

@@ -265,9 +265,16 @@ TEST_P(TraceTest, AgreesWithEmbree) {
     EXPECT_GE(json["agree_fraction"].get<double>(), 0.9999) << scene;
     EXPECT_GE(json["coherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
     EXPECT_GE(json["incoherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
+    EXPECT_GE(json["incoherent_binned"]["agree_fraction"].get<double>(), 0.9999) << scene;
     EXPECT_GE(json["any_hit"]["agree_fraction"].get<double>(), 0.9999) << scene;
     for (const char* key : {"gpu_mrays_per_s", "embree_mrays_per_s", "ratio"})
         EXPECT_GT(json[key].get<double>(), 0.0) << scene << " " << key;
+    // The share of lanes stepping: positive wherever a ray enters the tree, at most all of them.
+    for (const char* subset : {"coherent", "incoherent", "incoherent_binned", "any_hit"}) {
+        const double utilization = json[subset]["gpu_lane_utilization"].get<double>();
+        EXPECT_GT(utilization, 0.0) << scene << " " << subset;
+        EXPECT_LE(utilization, 1.0) << scene << " " << subset;
+    }
 }
 
 // Every built-in scene and both glTF assets.

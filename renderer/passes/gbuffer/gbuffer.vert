@@ -11,7 +11,7 @@ layout(location = 1) flat out uint worldTriangle;
 void main() {
     uint triangle = uint(gl_VertexIndex) / 3u;
     uint corner = uint(gl_VertexIndex) % 3u;
-    TriangleData t = sceneTriangles[triangle];
+    TriangleData t = GLINT_TRIANGLE(triangle);
     vec3 position = corner == 0u ? t.position0.xyz : (corner == 1u ? t.position1.xyz : t.position2.xyz);
     barycentric = vec2(corner == 1u ? 1.0 : 0.0, corner == 2u ? 1.0 : 0.0);
     worldTriangle = triangle;

@@ -32,7 +32,7 @@ void main() {
     Surface s = gbufferSurface(visibility, pixel);
     float depth = projectToNdc(frame.camera, s.position).z;
     // Where this point of its instance was a frame ago: camera and object motion.
-    uint instance = uint(sceneTriangles[visibility.x - 1u].info.z);
+    uint instance = uint(GLINT_TRIANGLE(visibility.x - 1u).info.z);
     vec3 previousPosition = (sceneToPreviousFrame[instance] * vec4(s.position, 1.0)).xyz;
     vec3 previous = projectToNdc(frame.previousCamera, previousPosition);
     imageStore(normalDepth, pixel, vec4(s.normal, depth));

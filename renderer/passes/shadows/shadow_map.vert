@@ -13,7 +13,7 @@ layout(location = 2) flat out uint worldTriangle;
 
 void main() {
     worldTriangle = uint(gl_VertexIndex) / 3u;
-    TriangleData t = sceneTriangles[worldTriangle];
+    TriangleData t = GLINT_TRIANGLE(worldTriangle);
     uint corner = uint(gl_VertexIndex) % 3u;
     barycentric = vec2(corner == 1u ? 1.0 : 0.0, corner == 2u ? 1.0 : 0.0);
     vec3 position = corner == 0u ? t.position0.xyz : (corner == 1u ? t.position1.xyz : t.position2.xyz);

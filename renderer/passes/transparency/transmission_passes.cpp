@@ -3,6 +3,7 @@
 #include "passes/common/component_channels.hpp"
 #include "passes/denoise/signal_denoiser.hpp"
 #include "passes/transparency/transmission_composite.comp.h"
+#include "passes/transparency/transmission_select.comp.h"
 #include "passes/transparency/transmission_trace.comp.h"
 #include "pipeline/compute_stage.hpp"
 #include "pipeline/gpu_scene.hpp"
@@ -32,21 +33,31 @@ public:
         , tracing_(std::uint32_t(settings.getInt(name + ".depth")), stream, 0u, 0u)
         , present_(transmitter == Transmitter::Glass ? resources.scene->hasGlass()
                                                      : resources.scene->hasTranslucent())
+        , pixels_(gpu, resources.extent)
+        , select_(
+              gpu, passes_transparency_transmission_select_comp,
+              {"gbuffer.visibility", rawTarget(name)},
+              {.specialization = {transmitter == Transmitter::Glass ? 1u : 0u}, .ownBuffers = 1})
         , trace_(gpu, passes_transparency_transmission_trace_comp,
                  {"gbuffer.visibility", rawTarget(name)},
-                 {.pushConstantBytes = sizeof(glm::uvec4),
-                  .specialization = {transmitter == Transmitter::Glass ? 1u : 0u}})
+                 {.pushConstantBytes = sizeof(glm::uvec4), .ownBuffers = 1})
         , denoiser_(gpu, settings, name, rawTarget(name), resultTarget(name), 1)
         , composite_(gpu, passes_transparency_transmission_composite_comp,
                      {resultTarget(name), kColorTarget}) {}
 
     void record(PassContext& context) override {
         {
-            // A scene without the pass's materials traces nothing: its raw signal is cleared
-            // once (the trace writes 0 everywhere) and left.
+            // Only the pixels of the pass's materials are traced. A scene without them
+            // traces nothing: its raw signal is cleared once (select writes 0 everywhere) and
+            // left.
             auto scope = context.subScope("trace");
-            if (present_ || !cleared_)
-                trace_.dispatch(context, tracing_, context.resources.extent);
+            if (present_ || !cleared_) {
+                pixels_.reset(context.cmd);
+                select_.dispatch(context, context.resources.extent, {pixels_.buffer()});
+                pixels_.finish(context.cmd);
+            }
+            if (present_)
+                trace_.dispatchOverList(context, tracing_, pixels_);
             cleared_ = true;
         }
         denoiser_.record(context);
@@ -64,6 +75,8 @@ private:
     glm::uvec4 tracing_;
     bool present_;         // the scene has materials of this pass
     bool cleared_ = false; // the raw signal has been written once
+    PixelList pixels_;     // those of the pass's materials
+    ComputeStage select_;
     ComputeStage trace_;
     SignalDenoiser denoiser_;
     ComputeStage composite_;

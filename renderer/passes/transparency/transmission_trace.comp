@@ -6,19 +6,18 @@
 // interface of the object (refraction, Fresnel, Beer-Lambert absorption inside glass; light
 // passing through a thick translucent object and out), its lights MIS-weighted against the
 // light sample: the reference's transmission component, estimated by the reference's own
-// code. Other pixels write 0.
+// code. It runs over the pixels transmission_select.comp listed, which writes 0 to the others.
 // Output: radiance, 1 (traced: the denoiser averages every pixel).
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 64) in;
 
 #include "passes/gbuffer/gbuffer.glsl"
 #include "shading/path_tracer.glsl"
 
 layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
 layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform writeonly image2D raw;
-
-// 1: glass (a Dielectric base), 0: translucent opaque surfaces.
-layout(constant_id = 0) const uint kGlass = 1u;
+#define GLINT_PIXEL_LIST_BINDING (GLINT_PASS_BINDING + 2)
+#include "pipeline/pixel_list.glsl"
 
 layout(push_constant) uniform Parameters {
     uvec4 tracing; // x: path vertices followed, y: the pass's random stream
@@ -51,16 +50,9 @@ vec3 transmitted(Surface s, ivec2 pixel) {
 }
 
 void main() {
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (outsideFrame(pixel))
+    ivec2 pixel;
+    if (!listedPixel(gl_GlobalInvocationID.x, pixel))
         return;
-    uvec4 visibility = imageLoad(visibilityTarget, pixel);
-    bool ours = false;
-    Surface s;
-    if (!gbufferIsSky(visibility)) {
-        s = gbufferSurface(visibility, pixel);
-        ours = kGlass != 0u ? s.transmissive : materialIsTranslucent(s.material);
-    }
-    vec3 radiance = ours ? transmitted(s, pixel) : vec3(0.0);
-    imageStore(raw, pixel, vec4(radiance, 1.0));
+    Surface s = gbufferSurface(imageLoad(visibilityTarget, pixel), pixel);
+    imageStore(raw, pixel, vec4(transmitted(s, pixel), 1.0));
 }

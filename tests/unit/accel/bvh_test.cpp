@@ -5,7 +5,9 @@
 #include "accel/test_rays.hpp"
 #include "test_geometry.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
+#include <tuple>
 
 using namespace glint;
 
@@ -147,4 +149,38 @@ TEST(Bvh, EmptyAndSingleTriangleScenes) {
     const glm::vec3 p = (1 - hit.barycentrics.x - hit.barycentrics.y) * one.vertices[0] +
                         hit.barycentrics.x * one.vertices[1] + hit.barycentrics.y * one.vertices[2];
     EXPECT_NEAR(glm::length(p - glm::vec3(0, 0, -5)), 0.0f, 1e-5f);
+}
+
+TEST(TestRays, CoherenceSortingKeepsEveryRayAndGroupsThemByOctantAndPlace) {
+    const Fixture f;
+    const std::vector<shading::Ray> rays = accel::surfaceRays(f.triangles, 40000, 4);
+    const scene::Bounds bounds = f.scene.worldBounds();
+    const std::vector<shading::Ray> sorted = accel::coherenceSorted(rays, bounds.min, bounds.max);
+    ASSERT_EQ(sorted.size(), rays.size());
+    auto ordered = [](std::vector<shading::Ray> v) {
+        std::sort(v.begin(), v.end(), [](const shading::Ray& a, const shading::Ray& b) {
+            return std::tie(a.origin.x, a.origin.y, a.origin.z, a.direction.x) <
+                   std::tie(b.origin.x, b.origin.y, b.origin.z, b.direction.x);
+        });
+        return v;
+    };
+    const auto a = ordered(rays), b = ordered(sorted);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        ASSERT_TRUE(a[i].origin == b[i].origin && a[i].direction == b[i].direction) << i;
+    // Octants come in order, each one contiguous.
+    auto octant = [](const shading::Ray& r) {
+        return (r.direction.x < 0.0f ? 1 : 0) | (r.direction.y < 0.0f ? 2 : 0) |
+               (r.direction.z < 0.0f ? 4 : 0);
+    };
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+        ASSERT_LE(octant(sorted[i - 1]), octant(sorted[i])) << i;
+    // Within an octant the origins follow a space-filling curve: consecutive rays start much
+    // closer together than in the unsorted batch.
+    auto meanStep = [&](const std::vector<shading::Ray>& v) {
+        double sum = 0.0;
+        for (std::size_t i = 1; i < v.size(); ++i)
+            sum += glm::length(v[i].origin - v[i - 1].origin);
+        return sum / double(v.size() - 1);
+    };
+    EXPECT_LT(meanStep(sorted), 0.25 * meanStep(rays));
 }
