@@ -24,6 +24,13 @@ vec3 reflectionSample(uint pixelIndex, uint n, uint seed) {
     return vec3(x, y, z);
 }
 
+// With several rays per ray pixel (reflections.rpp), ray `layer` of them is stored in the raw
+// targets at the ray pixel shifted by whole ray images: layers 0 to 3 tile the full-size targets
+// 2 x 2 (at half resolution).
+ivec2 rayLayerOffset(uint layer, ivec2 raySize) {
+    return ivec2(int(layer & 1u), int(layer >> 1u)) * raySize;
+}
+
 // The surface point under `pixel` at view depth `depth` (the G-buffer's .w), this frame's camera.
 vec3 positionAtDepth(ivec2 pixel, float depth) {
     vec3 direction = cameraRayDirection(frame.camera, pixelNdc(pixel));

@@ -1,7 +1,10 @@
 #include "passes/reflections/reflections_pass.hpp"
 
+#include "core/error.hpp"
 #include "passes/common/component_channels.hpp"
 #include "passes/reflections/reflections_composite.comp.h"
+#include "passes/reflections/reflections_depth_pyramid.comp.h"
+#include "passes/reflections/reflections_generate.comp.h"
 #include "passes/reflections/reflections_resolve.comp.h"
 #include "passes/reflections/reflections_temporal.comp.h"
 #include "passes/reflections/reflections_trace.comp.h"
@@ -22,14 +25,50 @@ const std::string kVariance = "reflections.variance";
 const std::string kResult = "reflections.result";
 const std::string kNormalDepth = "gbuffer.normal_depth";
 
-struct TraceParameters {
+// Levels of the depth pyramid above the G-buffer (depth_pyramid.glsl): the coarsest cells are
+// 128 pixels wide, about the largest empty stretch a march crosses in one step.
+constexpr std::uint32_t kPyramidLevels = 7;
+
+// Generate and trace share the layout (reflections_generate.comp, reflections_trace.comp).
+struct RayParameters {
     glm::vec4 sampling;
     glm::ivec4 rays;
+    glm::uvec4 layers;
 };
+
+// The frame padded to whole cells of the pyramid's coarsest level.
+vk::Extent2D paddedExtent(vk::Extent2D extent) {
+    constexpr std::uint32_t cell = 1u << kPyramidLevels;
+    return {(extent.width + cell - 1) / cell * cell, (extent.height + cell - 1) / cell * cell};
+}
+
+// The pyramid image: levels 1 and up of the padded frame, level 1 beside the column of the
+// others (depth_pyramid.glsl).
+std::unique_ptr<gpu::Texture> depthPyramid(gpu::Context& gpu, vk::Extent2D padded) {
+    return std::make_unique<gpu::Texture>(
+        gpu, vk::Extent2D(padded.width / 2 + padded.width / 4, padded.height / 2),
+        vk::Format::eR32Sfloat, vk::ImageUsageFlagBits::eStorage);
+}
+
+// reflections.rpp: the raw targets are the frame's size, so several rays of a ray pixel fit
+// only at half resolution, four at most.
+std::uint32_t raysPerPixel(const Settings& settings, std::uint32_t stride) {
+    const auto rpp = std::uint32_t(settings.getInt("reflections.rpp"));
+    if (rpp > 1 && stride == 1)
+        throw InputError("reflections.rpp=" + std::to_string(rpp) +
+                         " needs reflections.half_res=1 (at full resolution a ray pixel has room "
+                         "for one ray)");
+    return rpp;
+}
+
+vk::Extent2D rayExtent(vk::Extent2D extent, std::uint32_t stride) {
+    return {(extent.width + stride - 1) / stride, (extent.height + stride - 1) / stride};
+}
 
 struct ResolveParameters {
     glm::vec4 disk;
     glm::uvec4 counts;
+    glm::uvec4 layers;
 };
 
 struct TemporalParameters {
@@ -62,6 +101,11 @@ public:
     ReflectionsPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : targets_(&resources.targets)
         , stride_(settings.getBool("reflections.half_res") ? 2 : 1)
+        , rpp_(raysPerPixel(settings, stride_))
+        , ssrSteps_(settings.getBool("reflections.ssr") ? settings.getInt("reflections.ssr.steps")
+                                                        : 0)
+        , ssrThickness_(settings.getFloat("reflections.ssr.thickness"))
+        , ssrMaxSpecular_(settings.getFloat("reflections.ssr.max_specular"))
         , sampleBias_(settings.getFloat("reflections.sample_bias"))
         , depth_(settings.getInt("reflections.depth"))
         , spatialSamples_(settings.getBool("reflections.spatial")
@@ -78,9 +122,23 @@ public:
                                : 0.0f)
         , bilateralThreshold_(settings.getFloat("reflections.bilateral.threshold"))
         , blueNoise_(blueNoiseTexture(gpu))
+        , padded_(paddedExtent(resources.extent))
+        , pyramid_(depthPyramid(gpu, padded_))
+        , untraced_(gpu, resources.extent) // room for four layers at half resolution
+        , pyramidLevel_(gpu, passes_reflections_reflections_depth_pyramid_comp, {kNormalDepth},
+                        {.pushConstantBytes = sizeof(glm::ivec4),
+                         .specialization = {kPyramidLevels},
+                         .ownImages = 1})
+        , generate_(gpu, passes_reflections_reflections_generate_comp,
+                    {"gbuffer.visibility", kNormalDepth, kColorTarget, "gbuffer.motion",
+                     kAccumulated + kPreviousSuffix, kRawColor, kRawRay},
+                    {.pushConstantBytes = sizeof(RayParameters),
+                     .specialization = {kPyramidLevels},
+                     .ownImages = 1,
+                     .ownBuffers = 1})
         , trace_(gpu, passes_reflections_reflections_trace_comp,
                  {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay},
-                 {.pushConstantBytes = sizeof(TraceParameters)})
+                 {.pushConstantBytes = sizeof(RayParameters), .ownBuffers = 1})
         , resolve_(gpu, passes_reflections_reflections_resolve_comp,
                    {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay, "shadows.visibility",
                     "ao.visibility", kReconstructed, kHitDistance},
@@ -97,14 +155,35 @@ public:
 
     void record(PassContext& context) override {
         const vk::Extent2D extent = context.resources.extent;
-        const vk::Extent2D rays((extent.width + stride_ - 1) / stride_,
-                                (extent.height + stride_ - 1) / stride_);
+        const vk::Extent2D rays = rayExtent(extent, stride_);
+        if (ssrSteps_ > 0) {
+            auto scope = context.subScope("depth_pyramid");
+            for (std::uint32_t level = 1; level <= kPyramidLevels; ++level)
+                pyramidLevel_.dispatch(context, glm::ivec4(level, 0, 0, 0),
+                                       {padded_.width >> level, padded_.height >> level},
+                                       {pyramid_.get()});
+        }
+        {
+            // Screen space first; the rays it leaves are listed for the trace.
+            auto scope = context.subScope("generate");
+            const bool history = context.historyValid(kAccumulated);
+            untraced_.reset(context.cmd);
+            generate_.dispatch(
+                context,
+                RayParameters{glm::vec4(sampleBias_, ssrThickness_, ssrMaxSpecular_, 0.0f),
+                              glm::ivec4(stride_, rays.width, rays.height, ssrSteps_),
+                              glm::uvec4(rpp_, history ? 1u : 0u, 0u, 0u)},
+                {rays.width, rays.height * rpp_}, {pyramid_.get()}, {untraced_.buffer()});
+            untraced_.finish(context.cmd);
+        }
         {
             auto scope = context.subScope("trace");
-            trace_.dispatch(context,
-                            TraceParameters{glm::vec4(sampleBias_, 0.0f, 0.0f, 0.0f),
-                                            glm::ivec4(stride_, rays.width, rays.height, depth_)},
-                            rays);
+            trace_.dispatchOverList(
+                context,
+                RayParameters{glm::vec4(sampleBias_, 0.0f, 0.0f, 0.0f),
+                              glm::ivec4(stride_, rays.width, rays.height, depth_),
+                              glm::uvec4(rpp_, 0u, 0u, 0u)},
+                untraced_);
         }
         {
             auto scope = context.subScope("spatial");
@@ -112,7 +191,8 @@ public:
                 context,
                 ResolveParameters{glm::vec4(radius_, 0.0f, 0.0f, 0.0f),
                                   glm::uvec4(spatialSamples_, albedoSamples_,
-                                             std::uint32_t(stride_), gapFill_ ? 1u : 0u)},
+                                             std::uint32_t(stride_), gapFill_ ? 1u : 0u),
+                                  glm::uvec4(rpp_, 0u, 0u, 0u)},
                 extent, {blueNoise_.get()});
         }
         {
@@ -136,6 +216,10 @@ public:
 private:
     const FrameTargets* targets_;
     std::uint32_t stride_;
+    std::uint32_t rpp_;
+    int ssrSteps_; // 0: no screen-space march
+    float ssrThickness_;
+    float ssrMaxSpecular_;
     float sampleBias_;
     int depth_;
     std::uint32_t spatialSamples_;
@@ -147,7 +231,10 @@ private:
     float clipGamma_;
     float bilateralRadius_, bilateralThreshold_;
     std::unique_ptr<gpu::Texture> blueNoise_;
-    ComputeStage trace_, resolve_, temporalStage_, composite_;
+    vk::Extent2D padded_;
+    std::unique_ptr<gpu::Texture> pyramid_;
+    PixelList untraced_; // the ray pixels screen space leaves to the trace
+    ComputeStage pyramidLevel_, generate_, trace_, resolve_, temporalStage_, composite_;
 };
 
 TargetDeclaration target(const std::string& name, bool history, std::string description) {
@@ -187,6 +274,18 @@ PassRegistration registration() {
             &constructPass<ReflectionsPass>,
             {{"reflections.half_res", SettingType::Bool, 1.0, 0.0, 1.0,
               "one ray per 2x2 quad, each pixel in turn (off: one ray per pixel)"},
+             {"reflections.rpp", SettingType::Int, 1.0, 1.0, 4.0,
+              "reflection rays per ray pixel and frame (more than 1 only at half resolution)"},
+             {"reflections.ssr", SettingType::Bool, 1.0, 0.0, 1.0,
+              "screen-space reflection first (depth-pyramid march); rays it cannot resolve are "
+              "traced"},
+             {"reflections.ssr.steps", SettingType::Int, 48.0, 4.0, 512.0,
+              "most steps of a screen-space march"},
+             {"reflections.ssr.thickness", SettingType::Float, 0.03, 0.001, 1.0,
+              "depth a surface is taken to have behind its front, a share of its depth"},
+             {"reflections.ssr.max_specular", SettingType::Float, 0.25, 0.0, 1.0,
+              "largest share of a screen-space hit's light its own reflections may carry (they "
+              "are seen from the camera, not from the reflector)"},
              {"reflections.sample_bias", SettingType::Float, 0.0, 0.0, 0.9,
               "share of the GGX lobe's tail left unsampled: less noise, some lost glossy spread"},
              {"reflections.depth", SettingType::Int, 2.0, 1.0, 8.0,

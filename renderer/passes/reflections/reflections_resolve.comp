@@ -35,6 +35,7 @@ layout(push_constant) uniform Parameters {
     vec4 disk;    // x: radius in pixels
     uvec4 counts; // x: samples (0: only the hit of the pixel's own quad), y: albedo samples,
                   // z: ray stride (2: half resolution), w: gap fill on
+    uvec4 layers; // x: rays per ray pixel (stored as in reflection_ray.glsl)
 } parameters;
 
 // The quad's blue-noise value, moved along the golden ratio each frame so the four classes
@@ -44,13 +45,19 @@ float quadNoise(ivec2 quad, uint frameIndex) {
     return fract(noise + 0.61803398875 * float(frameIndex));
 }
 
-// One hit's contribution to `pixel`'s estimate: false when it cannot be used.
-bool gatherHit(ivec2 tap, Surface s, SpecularLobes lobes, float depth, out vec3 radiance,
-               out float weight, out float distance) {
-    vec4 ray = imageLoad(rawRay, tap);
-    vec4 colour = imageLoad(rawColor, tap);
-    radiance = colour.rgb;
+// Ray `layer` of ray pixel `tap`'s contribution to `pixel`'s estimate: false when it cannot
+// be used.
+bool gatherHit(ivec2 tap, uint layer, ivec2 raySize, Surface s, SpecularLobes lobes, float depth,
+               out vec3 radiance, out float weight, out float distance) {
+    ivec2 stored = tap + rayLayerOffset(layer, raySize);
+    radiance = vec3(0.0);
     weight = 0.0;
+    distance = 0.0;
+    if (any(greaterThanEqual(stored, imageSize(rawRay))))
+        return false;
+    vec4 ray = imageLoad(rawRay, stored);
+    vec4 colour = imageLoad(rawColor, stored);
+    radiance = colour.rgb;
     distance = length(ray.xyz);
     if (ray.w <= 0.0 || abs(colour.w - depth) > 0.05 * depth)
         return false;
@@ -130,15 +137,17 @@ void main() {
             parameters.counts.x == 0u ? vec2(0.0) : reconstructionOffset(set, k, angle) * radius;
         ivec2 tap = clamp(ivec2(floor((vec2(pixel) + 0.5 + offset) / float(stride))), ivec2(0),
                           raySize - 1);
-        vec3 radiance;
-        float weight;
-        float distance;
-        if (!gatherHit(tap, s, lobes, depth, radiance, weight, distance))
-            continue;
-        sum += radiance * weight;
-        weightSum += weight;
-        luminanceSquares += weight * luminance(radiance) * luminance(radiance);
-        distanceSum += weight * min(distance, kEscapedDistance);
+        for (uint layer = 0u; layer < parameters.layers.x; ++layer) {
+            vec3 radiance;
+            float weight;
+            float distance;
+            if (!gatherHit(tap, layer, raySize, s, lobes, depth, radiance, weight, distance))
+                continue;
+            sum += radiance * weight;
+            weightSum += weight;
+            luminanceSquares += weight * luminance(radiance) * luminance(radiance);
+            distanceSum += weight * min(distance, kEscapedDistance);
+        }
     }
     vec3 reflected;
     float variance = 0.0;

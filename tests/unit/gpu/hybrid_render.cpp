@@ -15,8 +15,8 @@ HybridRender renderHybrid(gpu::Context& gpu, const scene::Scene& scene, vk::Exte
     for (const std::string& assignment : assignments)
         settings.assign(assignment);
     FrameLoop loop(gpu, extent, settings, RenderMode::Hybrid, &scene);
-    loop.run({.frames = frames});
-    HybridRender render{loop.readHdrImage(), {}};
+    const RunTimings run = loop.run({.frames = frames});
+    HybridRender render{loop.readHdrImage(), {}, run.counts.back()};
     for (const std::string& name : targets) {
         auto image = loop.readTarget(name);
         if (!image)

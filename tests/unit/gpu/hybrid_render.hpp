@@ -5,6 +5,7 @@
 
 #include "gpu/context.hpp"
 #include "image/image.hpp"
+#include "pipeline/pass_counters.hpp"
 #include "scene/scene.hpp"
 
 #include <map>
@@ -14,6 +15,7 @@
 struct HybridRender {
     glint::image::Image hdr;
     std::map<std::string, glint::image::Image> targets;
+    glint::FrameCounts counts; // the last frame's, pass by pass
 };
 
 HybridRender renderHybrid(glint::gpu::Context& gpu, const glint::scene::Scene& scene,

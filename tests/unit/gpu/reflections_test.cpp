@@ -1,15 +1,18 @@
 // The reflection pass: its reconstruction pattern, a closed form, every switch, determinism.
 #include "../accel/test_geometry.hpp"
+#include "core/error.hpp"
 #include "gpu_test_fixture.hpp"
 #include "hybrid_render.hpp"
 #include "image/components.hpp"
 #include "passes/reflections/reconstruction_pattern.glsl"
 #include "scene/loader.hpp"
+#include "scene/shapes.hpp"
 #include "shading/material.glsl"
 #include "shading/material_from_scene.hpp"
 #include "shading/sampling.glsl"
 
 #include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
 #include <set>
 
 using namespace glint;
@@ -123,16 +126,75 @@ TEST_P(ReflectionSwitches, ChangeTheReflections) {
     EXPECT_NE(reflectionsOf(base).pixels, reflectionsOf(changed).pixels);
 }
 
-INSTANTIATE_TEST_SUITE_P(Stages, ReflectionSwitches,
-                         ::testing::Values("reflections.half_res=0", "reflections.sample_bias=0.5",
-                                           "reflections.depth=1", "reflections.spatial=0",
-                                           "reflections.spatial.radius=2",
-                                           "reflections.spatial.albedo_samples=1",
-                                           "reflections.gap_fill=0",
-                                           "reflections.temporal.clip_gamma=0.5",
-                                           "reflections.temporal=0", "reflections.bilateral=0",
-                                           "reflections.bilateral.threshold=0"),
-                         [](const auto& info) { return testNameOf(info.param); });
+INSTANTIATE_TEST_SUITE_P(
+    Stages, ReflectionSwitches,
+    ::testing::Values("reflections.half_res=0", "reflections.rpp=2", "reflections.ssr=0",
+                      "reflections.ssr.thickness=0.3", "reflections.ssr.max_specular=0",
+                      "reflections.sample_bias=0.5", "reflections.depth=1", "reflections.spatial=0",
+                      "reflections.spatial.radius=2", "reflections.spatial.albedo_samples=1",
+                      "reflections.gap_fill=0", "reflections.temporal.clip_gamma=0.5",
+                      "reflections.temporal=0", "reflections.bilateral=0",
+                      "reflections.bilateral.threshold=0"),
+    [](const auto& info) { return testNameOf(info.param); });
+
+// A smooth metal sheet on nothing, in front of a large diffuse wall, under a uniform sky: most
+// of the sheet's rays meet the wall where the camera sees it, so screen space resolves them and
+// only the rest are traced. The wall sees the open sky (the sheet is small and AO is off), and
+// without GI the frame's colour there is that direct light, which a traced ray finds at its hit
+// by a light sample and a sky-bound second ray (reflections.depth 2): what the sheet reflects
+// is then the same either way, within the noise of 8 frames.
+TEST_F(GpuTest, ScreenSpaceReflectionsStandInForTracedRaysAndAgreeWithThem) {
+    scene::Scene s;
+    s.environment.kind = scene::EnvironmentKind::Constant;
+    s.environment.constant = glm::vec3(0.5f);
+    s.meshes = {groundGrid(2, 3.0f), scene::makeBox({8.0f, 4.0f, 0.5f})};
+    s.meshes[1].material = 1;
+    scene::Material metal;
+    metal.layers = {scene::MaterialLayer{}};
+    metal.layers[0].kind = scene::LayerKind::Conductor;
+    metal.layers[0].roughness = 0.05f;
+    metal.layers[0].conductorF0 = glm::vec3(0.9f);
+    scene::Material wall;
+    wall.layers = {scene::MaterialLayer{}};
+    wall.layers[0].albedo = glm::vec3(0.8f, 0.4f, 0.2f);
+    s.materials = {metal, wall};
+    s.instances = {{0, glm::mat4(1.0f)},
+                   {1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 2.0f, -3.0f))}};
+    s.camera.position = {0.0f, 1.0f, 3.0f};
+    s.camera.target = {0.0f, 0.5f, -3.0f};
+    s.camera.verticalFovDegrees = 50.0f;
+    const std::vector<std::string> direct = {"taa=0", "gi=0", "ao=0"};
+    const HybridRender marched = renderHybrid(gpu(), s, {64, 48}, direct, 8);
+    std::vector<std::string> tracing = direct;
+    tracing.push_back("reflections.ssr=0");
+    const HybridRender traced = renderHybrid(gpu(), s, {64, 48}, tracing, 8);
+    const auto rays = [](const HybridRender& r) { return r.counts.at("reflections").at("rays"); };
+    std::printf("[ssr] rays traced: %llu with screen space, %llu without\n",
+                static_cast<unsigned long long>(rays(marched)),
+                static_cast<unsigned long long>(rays(traced)));
+    EXPECT_LT(double(rays(marched)), 0.7 * double(rays(traced)));
+    for (int c = 0; c < 3; ++c) {
+        const double withScreenSpace = channelMean(reflectionsOf(marched), c);
+        const double tracedOnly = channelMean(reflectionsOf(traced), c);
+        std::printf("[ssr] channel %d: reflection %.5f with screen space, %.5f traced\n", c,
+                    withScreenSpace, tracedOnly);
+        // 5%: the noise of 8 frames is about 1%; the frame's colour leaves out the sheet's own
+        // shadow on the wall (AO is off) where the traced light sample has it, so screen space
+        // reads 1 to 3% brighter (measured).
+        EXPECT_NEAR(withScreenSpace, tracedOnly, 0.05 * tracedOnly) << "channel " << c;
+    }
+}
+
+TEST_F(GpuTest, SeveralReflectionRaysPerPixelNeedHalfResolution) {
+    const scene::Scene scene = scene::loadScene("shiny");
+    EXPECT_THROW(
+        renderHybrid(gpu(), scene, {16, 16}, {"reflections.half_res=0", "reflections.rpp=2"}, 1),
+        InputError);
+    // At half resolution four rays fit each ray pixel, also on a frame of odd size.
+    const HybridRender four = renderHybrid(gpu(), scene, {17, 15}, {"reflections.rpp=4"}, 2);
+    EXPECT_GT(four.counts.at("reflections").at("rays"),
+              renderHybrid(gpu(), scene, {17, 15}, {}, 2).counts.at("reflections").at("rays") * 3);
+}
 
 TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
     const scene::Scene scene = scene::loadScene("shiny");

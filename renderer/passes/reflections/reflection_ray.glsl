@@ -1,0 +1,58 @@
+// The reflection ray of a ray pixel, drawn alike by the stage that marches it in screen space
+// and the stage that traces it: the lobes of the traced pixel's whole layer stack
+// (sampleSpecularReflection: a layer picked by its estimated reflection, GGX visible normals,
+// the pdfs of all layers summed) with a Halton sequence over frames, Cranley-Patterson rotated
+// per pixel. The includer declares the images `visibilityTarget` and `normalDepth`.
+#ifndef GLINT_PASSES_REFLECTIONS_REFLECTION_RAY_GLSL
+#define GLINT_PASSES_REFLECTIONS_REFLECTION_RAY_GLSL
+
+#include "passes/gbuffer/gbuffer.glsl"
+#include "passes/reflections/reconstruction_pattern.glsl"
+#include "passes/reflections/reflections.glsl"
+#include "shading/lights.glsl"
+
+struct ReflectionRay {
+    ivec2 pixel;     // the full-resolution pixel it leaves from
+    uint pixelIndex; // its index in the frame, for random streams
+    float depth;     // its G-buffer depth (0: sky)
+    uint sampleIndex; // of the pixel's reflection rays so far
+    Surface surface;
+    Ray ray;
+    float pdf;
+};
+
+// Ray `layer` of `rpp` of a ray pixel this frame. False where it has none: outside the frame,
+// the sky, or a sample below the surface. `depth` is set whenever the pixel is inside the frame.
+bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sampleBias,
+                     out ReflectionRay r) {
+    r.pixel = tracedPixel(rayPixel, frame.frame.x, stride);
+    r.depth = 0.0;
+    if (outsideFrame(r.pixel))
+        return false;
+    uvec4 visibility = imageLoad(visibilityTarget, r.pixel);
+    r.depth = imageLoad(normalDepth, r.pixel).w;
+    if (gbufferIsSky(visibility))
+        return false;
+    r.surface = gbufferSurface(visibility, r.pixel);
+    vec3 woLocal = surfaceToLocal(r.surface, -gbufferViewDirection(r.pixel));
+    r.pixelIndex = uint(r.pixel.y * frameSize().x + r.pixel.x);
+    // At half resolution the pixel traces every fourth frame: its own count of rays indexes
+    // the sequence.
+    uint traced = stride == 2 ? frame.frame.x >> 2u : frame.frame.x;
+    r.sampleIndex = traced * rpp + layer;
+    vec3 u = reflectionSample(r.pixelIndex, r.sampleIndex, frame.frame.y);
+    // Truncating the lobe's tail: the visible normal's radius stays below sqrt(1 - bias).
+    u.y *= 1.0 - sampleBias;
+    BsdfSample b = sampleSpecularReflection(r.surface.material, woLocal, u);
+    if (!b.valid)
+        return false;
+    vec3 direction = normalize(surfaceToWorld(r.surface, b.wi));
+    r.ray.origin = surfaceSpawnOrigin(r.surface, direction);
+    r.ray.tMin = 0.0;
+    r.ray.direction = direction;
+    r.ray.tMax = kDistantLight;
+    r.pdf = b.pdf;
+    return true;
+}
+
+#endif

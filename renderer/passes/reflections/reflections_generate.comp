@@ -1,0 +1,91 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Reflection ray generation and screen-space reflection. Each of a ray pixel's rays
+// (reflection_ray.glsl) is first marched through the depth pyramid (screen_space_march.glsl).
+// A screen-space hit stands in for a traced one where its light is known and seen alike from
+// every direction: the frame's colour at the hit (direct light, GI, emission-free, opaque)
+// plus last frame's reflections there, reprojected, as long as those carry at most
+// `maxSpecular` of it (they depend on the direction the hit is seen from). Every other ray is
+// listed for the trace stage; with reflections.ssr off, all are.
+// Output: colour (radiance, depth of the traced pixel) and ray (direction x hit distance,
+// 1/pdf; 1/pdf = 0: no ray) for the screen-space hits, the depth alone for the rest.
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "pipeline/frame_bindings.glsl"
+
+layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D normalDepth;
+layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D colour;
+layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D motion;
+layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform readonly image2D previousReflections;
+layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform writeonly image2D rawColor;
+layout(binding = GLINT_PASS_BINDING + 6, rgba32f) uniform writeonly image2D rawRay;
+layout(binding = GLINT_PASS_BINDING + 7, r32f) uniform readonly image2D depthPyramid;
+#define GLINT_PIXEL_LIST_BINDING (GLINT_PASS_BINDING + 8)
+#include "pipeline/pixel_list.glsl"
+
+#include "passes/reflections/reflection_ray.glsl"
+#include "passes/reflections/screen_space_march.glsl"
+
+layout(push_constant) uniform Parameters {
+    vec4 sampling; // x: sample bias, y: thickness, z: max specular share
+    ivec4 rays;    // x: stride, yz: ray image size, w: march steps (0: no screen-space march)
+    uvec4 layers;  // x: rays per ray pixel, y: last frame's reflections valid
+} parameters;
+
+// The light leaving the surface at `pixel` towards the reflecting point, if screen space knows
+// it well enough.
+bool screenSpaceRadiance(ivec2 pixel, out vec3 radiance) {
+    radiance = vec3(0.0);
+    if (parameters.layers.y == 0u)
+        return false;
+    Surface s = gbufferSurface(imageLoad(visibilityTarget, pixel), pixel);
+    // Light sampled by the resolve (emitters), or seen through (glass, translucent sheets),
+    // depends on more than the frame's colour shows.
+    if (s.emitting || s.transmissive || materialIsTranslucent(s.material))
+        return false;
+    vec2 previous = vec2(pixel) + vec2(0.5) + imageLoad(motion, pixel).xy;
+    ivec2 tap = ivec2(floor(previous));
+    if (any(lessThan(tap, ivec2(0))) || any(greaterThanEqual(tap, frameSize())))
+        return false;
+    vec4 reflected = imageLoad(previousReflections, tap);
+    vec3 diffuse = imageLoad(colour, pixel).rgb;
+    radiance = diffuse + reflected.rgb;
+    return reflected.w > 0.0 &&
+           luminance(reflected.rgb) <= parameters.sampling.z * luminance(radiance);
+}
+
+// One invocation per ray: the dispatch covers the ray image once per layer, stacked in y.
+void main() {
+    ivec2 raySize = parameters.rays.yz;
+    ivec2 invocation = ivec2(gl_GlobalInvocationID.xy);
+    uint layer = uint(invocation.y / raySize.y);
+    ivec2 rayPixel = ivec2(invocation.x, invocation.y % raySize.y);
+    ivec2 stored = rayPixel + rayLayerOffset(layer, raySize);
+    // On a frame of odd size the last column (row) of ray pixels has no room for layers 1 to 3.
+    bool inside = invocation.x < raySize.x && layer < parameters.layers.x &&
+                  all(lessThan(stored, imageSize(rawRay)));
+    ReflectionRay r;
+    bool hasRay = inside && reflectionRayOf(rayPixel, layer, parameters.layers.x,
+                                            parameters.rays.x, parameters.sampling.x, r);
+    bool resolved = false;
+    if (hasRay && parameters.rays.w > 0) {
+        ivec2 hit;
+        vec3 radiance;
+        if (marchScreenSpace(r.surface.position, r.ray.direction, parameters.sampling.y,
+                             parameters.rays.w, hit) &&
+            screenSpaceRadiance(hit, radiance)) {
+            resolved = true;
+            vec3 toHit = positionAtDepth(hit, imageLoad(normalDepth, hit).w) - r.surface.position;
+            imageStore(rawColor, stored, vec4(radiance, r.depth));
+            imageStore(rawRay, stored, vec4(r.ray.direction * length(toHit), 1.0 / r.pdf));
+        }
+    }
+    // Every invocation appends (a subgroup operation), listed or not.
+    appendPixel(hasRay && !resolved, stored);
+    if (inside && !resolved) {
+        imageStore(rawColor, stored, vec4(0.0, 0.0, 0.0, r.depth));
+        imageStore(rawRay, stored, vec4(0.0));
+    }
+}
