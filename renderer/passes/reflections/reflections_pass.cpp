@@ -250,8 +250,8 @@ TargetDeclaration target(const std::string& name, bool history, std::string desc
 
 PassRegistration registration() {
     return {"reflections",
-            "ray-traced reflections: half-resolution rays, spatial reconstruction, temporal "
-            "accumulation, bilateral cleanup",
+            "reflections: half-resolution rays, screen space first and traced where it fails, "
+            "spatial reconstruction, temporal accumulation, bilateral cleanup",
             frames::kHybrid,
             true,
             {.creates =
