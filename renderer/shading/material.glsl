@@ -30,7 +30,7 @@ struct BsdfSample {
 GLINT_FN float iorAboveLayer(IN(Material) m, uint layer) {
     float ior = 1.0f;
     for (uint i = 0u; i < layer; ++i)
-        ior = iorBelowCoat(m.layers[i], ior);
+        ior = iorBelowCoat(layerAt(m, i), ior);
     return ior;
 }
 
@@ -44,7 +44,7 @@ GLINT_FN vec4 layerSelectionProbabilities(IN(Material) m, IN(vec3) wo, bool refl
     float visibility = 1.0f;
     float iorAbove = 1.0f;
     for (uint i = 0u; i < base; ++i) {
-        MaterialLayer coat = m.layers[i];
+        MaterialLayer coat = layerAt(m, i);
         if (wo.z > 0.0f) {
             float c = coatCoverage(coat);
             masses[i] = visibility * c * interfaceFresnel(wo.z, iorAbove, coat.parameters.z);
@@ -53,9 +53,9 @@ GLINT_FN vec4 layerSelectionProbabilities(IN(Material) m, IN(vec3) wo, bool refl
         }
         iorAbove = iorBelowCoat(coat, iorAbove);
     }
-    MaterialLayer baseLayer = m.layers[base];
-    masses[base] = visibility * (reflectionOnly ? baseReflectionMass(baseLayer, iorAbove, wo.z)
-                                                : baseMass(baseLayer, iorAbove, wo.z));
+    MaterialLayer bottom = layerAt(m, base);
+    masses[base] = visibility * (reflectionOnly ? baseReflectionMass(bottom, iorAbove, wo.z)
+                                                : baseMass(bottom, iorAbove, wo.z));
     float total = dot(masses, vec4(1.0f));
     return total > 0.0f ? masses / total : vec4(0.0f);
 }
@@ -81,7 +81,7 @@ GLINT_FN BsdfLobes evaluateBsdfLobes(IN(Material) m, IN(vec3) woIn, IN(vec3) wiI
     vec3 weight = vec3(1.0f);
     float iorAbove = 1.0f;
     for (uint i = 0u; i < base; ++i) {
-        MaterialLayer coat = m.layers[i];
+        MaterialLayer coat = layerAt(m, i);
         float c = coatCoverage(coat);
         if (wo.z > 0.0f && wi.z > 0.0f)
             lobes.specular += weight * (c * coatReflection(coat, iorAbove, wo, wi));
@@ -93,7 +93,7 @@ GLINT_FN BsdfLobes evaluateBsdfLobes(IN(Material) m, IN(vec3) woIn, IN(vec3) wiI
         weight *= vec3(1.0f - c) + c * crossing;
         iorAbove = iorBelowCoat(coat, iorAbove);
     }
-    BsdfLobes below = scaledLobes(evaluateBaseLobes(m.layers[base], iorAbove, wo, wi), weight);
+    BsdfLobes below = scaledLobes(evaluateBaseLobes(layerAt(m, base), iorAbove, wo, wi), weight);
     lobes.diffuse = below.diffuse;
     lobes.specular += below.specular;
     lobes.transmission = below.transmission;
@@ -115,8 +115,8 @@ GLINT_FN float bsdfPdf(IN(Material) m, IN(vec3) woIn, IN(vec3) wiIn) {
     uint base = baseLayerIndex(m);
     float pdf = 0.0f;
     for (uint i = 0u; i < base; ++i)
-        pdf += probabilities[i] * ggxReflectionPdf(wo, wi, layerAlpha(m.layers[i]));
-    return pdf + probabilities[base] * basePdf(m.layers[base], iorAboveLayer(m, base), wo, wi);
+        pdf += probabilities[i] * ggxReflectionPdf(wo, wi, layerAlpha(layerAt(m, i)));
+    return pdf + probabilities[base] * basePdf(layerAt(m, base), iorAboveLayer(m, base), wo, wi);
 }
 
 GLINT_FN BsdfSample invalidBsdfSample() {
@@ -174,7 +174,7 @@ GLINT_FN BsdfSample sampleBsdfLobes(IN(Material) m, IN(vec3) woIn, IN(vec3) u,
     if (chosen == kMaxLayers)
         return s;
     vec2 uDirection = vec2(u.y, u.z);
-    MaterialLayer layer = m.layers[chosen];
+    MaterialLayer layer = layerAt(m, chosen);
     vec3 wi = chosen < baseLayerIndex(m)
                   ? sampleGgxReflection(wo, layerAlpha(layer), uDirection)
                   : sampleBase(layer, iorAboveLayer(m, chosen), wo, choice, uDirection);
@@ -219,7 +219,7 @@ GLINT_FN SpecularLobes specularLobes(IN(Material) m, IN(vec3) woIn) {
     lobes.probabilities = layerSelectionProbabilities(m, wo, true);
     lobes.alphas = vec4(0.0f);
     for (uint i = 0u; i < layerCount(m); ++i)
-        lobes.alphas[i] = layerAlpha(m.layers[i]);
+        lobes.alphas[i] = layerAlpha(layerAt(m, i));
     return lobes;
 }
 
@@ -251,7 +251,7 @@ GLINT_FN BsdfSample sampleSpecularReflection(IN(Material) m, IN(vec3) woIn, IN(v
         return s;
     float inside = wo.z < 0.0f ? -1.0f : 1.0f;
     vec3 wi =
-        sampleGgxReflection(mirrorZ(wo, inside), layerAlpha(m.layers[chosen]), vec2(u.y, u.z));
+        sampleGgxReflection(mirrorZ(wo, inside), layerAlpha(layerAt(m, chosen)), vec2(u.y, u.z));
     if (wi.z <= 0.0f)
         return s;
     wi = mirrorZ(mirrorZ(wi, inside), side);

@@ -107,7 +107,7 @@ GLINT_FN float translucency(IN(MaterialLayer) layer) {
 
 // An opaque base that passes some of its diffuse light to the back side.
 GLINT_FN bool materialIsTranslucent(IN(Material) m) {
-    return !materialIsTransmissive(m) && translucency(m.layers[baseLayerIndex(m)]) > 0.0f;
+    return !materialIsTransmissive(m) && translucency(baseLayer(m)) > 0.0f;
 }
 
 // Relative index of a Dielectric base seen from the side of wo. It is taken against the outside

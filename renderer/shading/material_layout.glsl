@@ -31,18 +31,45 @@ struct Material {       // std430: kMaxLayers * 64 + 32 bytes
 };
 const uint kMaterialTexels = 4u * kMaxLayers + 2u; // vec4s per Material
 
+// A layer at a run-time index, read and written with constant indices only: an array indexed
+// at run time stays in memory, and a CPU Vulkan driver (lavapipe) then reads each of its words
+// lane by lane, while constant indices keep the layers in registers. kMaxLayers is 4.
+GLINT_FN MaterialLayer layerAt(IN(Material) m, uint i) {
+    MaterialLayer layer = m.layers[0];
+    if (i == 1u)
+        layer = m.layers[1];
+    if (i == 2u)
+        layer = m.layers[2];
+    if (i == 3u)
+        layer = m.layers[3];
+    return layer;
+}
+
+GLINT_FN void setLayerAt(INOUT(Material) m, uint i, IN(MaterialLayer) layer) {
+    if (i == 0u)
+        m.layers[0] = layer;
+    if (i == 1u)
+        m.layers[1] = layer;
+    if (i == 2u)
+        m.layers[2] = layer;
+    if (i == 3u)
+        m.layers[3] = layer;
+}
+
 GLINT_FN uint layerCount(IN(Material) m) {
     return uint(clamp(m.info.x, 1.0f, float(kMaxLayers)) + 0.5f);
 }
 
 GLINT_FN uint baseLayerIndex(IN(Material) m) { return layerCount(m) - 1u; }
 
+GLINT_FN MaterialLayer baseLayer(IN(Material) m) { return layerAt(m, baseLayerIndex(m)); }
+
 GLINT_FN uint layerKind(IN(MaterialLayer) layer) { return uint(layer.parameters.x + 0.5f); }
 
 GLINT_FN float layerAlpha(IN(MaterialLayer) layer) { return ggxAlpha(layer.parameters.y); }
 
 GLINT_FN bool materialIsTransmissive(IN(Material) m) {
-    return layerKind(m.layers[baseLayerIndex(m)]) == kLayerDielectric;
+    return layerKind(baseLayer(m)) == kLayerDielectric;
 }
 
 // A single Diffuse layer with no metal and no translucency: f is its albedo / pi, all diffuse.
@@ -55,7 +82,7 @@ GLINT_FN bool materialIsLambertian(IN(Material) m) {
 // Beer-Lambert transmittance of the glass interior over `distance` metres (the Dielectric base's
 // absorption is a volume effect that the tracer applies between surfaces).
 GLINT_FN vec3 interiorTransmittance(IN(Material) m, float distance) {
-    MaterialLayer base = m.layers[baseLayerIndex(m)];
+    MaterialLayer base = baseLayer(m);
     if (layerKind(base) != kLayerDielectric)
         return vec3(1.0f);
     return exp(-vec3(base.color) * distance);

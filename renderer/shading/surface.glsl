@@ -46,21 +46,24 @@ GLINT_FN vec3 surfaceSpawnOrigin(IN(Surface) s, IN(vec3) direction) {
 
 GLINT_FN void applyMaterialTextures(GLINT_SCENE_PARAMS IN(MaterialTextures) textures,
                                     IN(vec2) uv, INOUT(Material) material) {
-    uint base = baseLayerIndex(material);
+    uint baseIndex = baseLayerIndex(material);
+    MaterialLayer base = layerAt(material, baseIndex);
     if (textures.textures.x >= 0) {
         vec4 colour = sampleTexture(GLINT_SCENE_ARGS textures.textures.x, uv);
-        material.layers[base].color =
-            vec4(vec3(material.layers[base].color) * vec3(colour), material.layers[base].color.w);
+        base.color = vec4(vec3(base.color) * vec3(colour), base.color.w);
     }
+    if (textures.textures.z >= 0)
+        base.base.x *= sampleTexture(GLINT_SCENE_ARGS textures.textures.z, uv).z;
+    setLayerAt(material, baseIndex, base);
     // A clearcoat (layer 0) has textures of its own instead of the roughness texture.
     uint firstRough = textures.coatAndEmission.w != 0 ? 1u : 0u;
     if (textures.textures.y >= 0) {
         float roughness = sampleTexture(GLINT_SCENE_ARGS textures.textures.y, uv).y;
-        for (uint i = firstRough; i < layerCount(material); ++i)
-            material.layers[i].parameters.y *= roughness;
+        // Every layer, so that the indices are constants (layerAt); unused ones are never read.
+        for (uint i = 0u; i < kMaxLayers; ++i)
+            if (i >= firstRough)
+                material.layers[i].parameters.y *= roughness;
     }
-    if (textures.textures.z >= 0)
-        material.layers[base].base.x *= sampleTexture(GLINT_SCENE_ARGS textures.textures.z, uv).z;
     if (textures.coatAndEmission.y >= 0)
         material.layers[0].parameters.w *=
             sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.y, uv).x;
