@@ -2,7 +2,7 @@
 # and one line in pipeline/pass_registry.cpp (passes/README.md).
 add_library(glint_passes STATIC)
 target_link_libraries(glint_passes PUBLIC glint_gpu glint_shading glint_frame_resources
-                      PRIVATE glint_blue_noise glint_image glint_warnings)
+                      PRIVATE glint_blue_noise glint_specular_albedo glint_image glint_warnings)
 
 # Adds every .cpp and shader (.comp, .vert, .frag) of the folder `name` to glint_passes.
 function(glint_add_pass name)

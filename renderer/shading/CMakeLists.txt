@@ -3,7 +3,8 @@
 # compute-shader wrapper, so a construct that only one of the two compilers accepts fails early.
 # Headers that read scene data through their includer's macros are compiled by the shaders that
 # include them instead: bvh_traversal.glsl by accel/trace_rays.comp; texture, surface, lights and
-# path_tracer.glsl by passes/pathtrace/pathtrace.comp.
+# path_tracer.glsl by passes/pathtrace/pathtrace.comp; specular_albedo.glsl by
+# passes/reflections/reflections_resolve.comp.
 set(GLINT_SHADING_HEADERS prelude.glsl color.glsl sky.glsl ray.glsl bvh_layout.glsl
     sampling.glsl fresnel.glsl microfacet.glsl dielectric_bsdf.glsl material_layout.glsl
     material_layers.glsl material.glsl scene_layout.glsl camera.glsl tonemap.glsl)
@@ -49,3 +50,7 @@ add_library(glint_blue_noise STATIC blue_noise/void_and_cluster.cpp blue_noise/b
                                     ${CMAKE_CURRENT_BINARY_DIR}/stored_blue_noise.cpp)
 target_link_libraries(glint_blue_noise PUBLIC glint_shading glint_core PRIVATE glint_warnings)
 add_subdirectory(bake)
+
+# The split-sum table of specular_albedo.glsl (the reflections' specular albedo).
+add_library(glint_specular_albedo STATIC specular_albedo_table.cpp)
+target_link_libraries(glint_specular_albedo PUBLIC glint_shading PRIVATE glint_warnings)

@@ -199,13 +199,14 @@ GLINT_FN BsdfSample sampleBsdf(IN(Material) m, IN(vec3) woIn, IN(vec3) u) {
 // the pdf sums every layer's. Glass reflects from either side, opaque stacks from their side.
 
 // The specular reflection lobes of a stack seen from wo, for evaluating their pdf in many
-// directions: wo in the frame where the lobes lie above (+z), each layer's selection
-// probability and alpha.
+// directions: wo in the frame where the lobes lie above (+z), and per layer its alpha and the
+// factor of D(h) in its share of the pdf, selection probability x G1(wo) / (4 wo.z).
 struct SpecularLobes {
     vec3 wo;
     float frame; // mirrors a direction into that frame (materialSide, then glass's inside)
-    vec4 probabilities;
     vec4 alphas;
+    vec4 scales;
+    uint count; // layers in the stack
 };
 
 GLINT_FN SpecularLobes specularLobes(IN(Material) m, IN(vec3) woIn) {
@@ -216,21 +217,30 @@ GLINT_FN SpecularLobes specularLobes(IN(Material) m, IN(vec3) woIn) {
     float inside = wo.z < 0.0f ? -1.0f : 1.0f;
     lobes.wo = mirrorZ(wo, inside);
     lobes.frame = side * inside;
-    lobes.probabilities = layerSelectionProbabilities(m, wo, true);
+    vec4 probabilities = layerSelectionProbabilities(m, wo, true);
+    lobes.count = layerCount(m);
     lobes.alphas = vec4(0.0f);
-    for (uint i = 0u; i < layerCount(m); ++i)
-        lobes.alphas[i] = layerAlpha(layerAt(m, i));
+    lobes.scales = vec4(0.0f);
+    for (uint i = 0u; i < lobes.count; ++i) {
+        float alpha = layerAlpha(layerAt(m, i));
+        lobes.alphas[i] = alpha;
+        lobes.scales[i] = lobes.wo.z > 0.0f
+                              ? probabilities[i] * ggxG1(lobes.wo, alpha) / (4.0f * lobes.wo.z)
+                              : 0.0f;
+    }
     return lobes;
 }
 
+// The layers' ggxReflectionPdf weighted by their selection probabilities, with the factors
+// that depend on wo alone taken once in specularLobes.
 GLINT_FN float specularLobesPdf(IN(SpecularLobes) lobes, IN(vec3) wiIn) {
     vec3 wi = mirrorZ(wiIn, lobes.frame);
     if (lobes.wo.z <= 0.0f || wi.z <= 0.0f)
         return 0.0f;
+    vec3 h = normalize(lobes.wo + wi);
     float pdf = 0.0f;
-    for (uint i = 0u; i < kMaxLayers; ++i)
-        if (lobes.probabilities[i] > 0.0f)
-            pdf += lobes.probabilities[i] * ggxReflectionPdf(lobes.wo, wi, lobes.alphas[i]);
+    for (uint i = 0u; i < lobes.count; ++i)
+        pdf += lobes.scales[i] * ggxD(h, lobes.alphas[i]);
     return pdf;
 }
 

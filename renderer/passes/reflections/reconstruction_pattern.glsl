@@ -33,16 +33,45 @@ GLINT_FN uint reconstructionSet(IN(ivec2) pixel, float quadNoise) {
     return (place + rotation) % kReconstructionSets;
 }
 
-// Sample k of set `set`, in units of the disk's radius, turned by `angle` radians: point
+// The samples of one set, in units of the disk's radius, turned by `angle` radians: point
 // 4k + set of a 64-point golden-angle (Vogel) spiral, whose points are evenly spread over the
 // disk like a Poisson-disk pattern; each set takes every fourth point, so it covers the whole
-// disk and no two sets share a point.
-GLINT_FN vec2 reconstructionOffset(uint set, uint k, float angle) {
-    uint i = k * kReconstructionSets + set;
+// disk and no two sets share a point. Walked by rotating one direction by four golden angles
+// per sample, so a gather of 16 costs one cosine and one sine, not 16 of each.
+const float kGoldenAngle = 2.39996323f;
+
+struct SpiralWalk {
+    vec2 direction; // of the current point
+    uint index;     // of the current point in the spiral
+};
+
+GLINT_FN SpiralWalk startSpiral(uint set, float angle) {
+    SpiralWalk walk;
+    float theta = float(set) * kGoldenAngle + angle;
+    walk.direction = vec2(cos(theta), sin(theta));
+    walk.index = set;
+    return walk;
+}
+
+GLINT_FN vec2 spiralPoint(IN(SpiralWalk) walk) {
     float total = float(kReconstructionSets * kSamplesPerSet);
-    float radius = sqrt((float(i) + 0.5f) / total);
-    float theta = float(i) * 2.39996323f + angle;
-    return radius * vec2(cos(theta), sin(theta));
+    return sqrt((float(walk.index) + 0.5f) / total) * walk.direction;
+}
+
+GLINT_FN void stepSpiral(INOUT(SpiralWalk) walk) {
+    float c = cos(float(kReconstructionSets) * kGoldenAngle);
+    float s = sin(float(kReconstructionSets) * kGoldenAngle);
+    walk.direction = vec2(c * walk.direction.x - s * walk.direction.y,
+                          s * walk.direction.x + c * walk.direction.y);
+    walk.index += kReconstructionSets;
+}
+
+// Sample k of set `set` (what the gather's walk reaches after k steps).
+GLINT_FN vec2 reconstructionOffset(uint set, uint k, float angle) {
+    SpiralWalk walk = startSpiral(set, angle);
+    for (uint i = 0u; i < k; ++i)
+        stepSpiral(walk);
+    return spiralPoint(walk);
 }
 
 GLINT_SHADING_END

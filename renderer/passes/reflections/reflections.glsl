@@ -32,10 +32,13 @@ ivec2 rayLayerOffset(uint layer, ivec2 raySize) {
 }
 
 // The surface point under `pixel` at view depth `depth` (the G-buffer's .w), this frame's camera.
+// The camera ray's unnormalised direction has depth 1 along the unit forward, since right and
+// up are perpendicular to it.
 vec3 positionAtDepth(ivec2 pixel, float depth) {
-    vec3 direction = cameraRayDirection(frame.camera, pixelNdc(pixel));
-    return vec3(frame.camera.position) +
-           direction * (depth / dot(direction, vec3(frame.camera.forward)));
+    vec2 ndc = pixelNdc(pixel);
+    vec3 direction = vec3(frame.camera.forward) + ndc.x * vec3(frame.camera.right) -
+                     ndc.y * vec3(frame.camera.up);
+    return vec3(frame.camera.position) + direction * depth;
 }
 
 #endif

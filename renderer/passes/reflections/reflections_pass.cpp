@@ -10,6 +10,7 @@
 #include "passes/reflections/reflections_trace.comp.h"
 #include "pipeline/compute_stage.hpp"
 #include "shading/blue_noise/blue_noise_file.hpp"
+#include "shading/specular_albedo_table.hpp"
 
 namespace glint::reflections {
 
@@ -96,6 +97,21 @@ std::unique_ptr<gpu::Texture> blueNoiseTexture(gpu::Context& gpu) {
     return texture;
 }
 
+// shading/specular_albedo.glsl's (A, B) table as an RGBA32F image (A, B, mean cos_i in .xyz).
+std::unique_ptr<gpu::Texture> splitSumTexture(gpu::Context& gpu) {
+    const shading::SpecularAlbedoTable& table = shading::specularAlbedoTable();
+    const auto size = std::uint32_t(shading::kSpecularAlbedoTableSize);
+    auto texture = std::make_unique<gpu::Texture>(
+        gpu, vk::Extent2D(size, size), vk::Format::eR32G32B32A32Sfloat,
+        vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst);
+    std::vector<glm::vec4> texels;
+    texels.reserve(table.terms.size());
+    for (const glm::vec3& terms : table.terms)
+        texels.emplace_back(terms, 0.0f);
+    gpu::uploadToTexture(gpu, *texture, std::as_bytes(std::span(texels)));
+    return texture;
+}
+
 class ReflectionsPass : public Pass {
 public:
     ReflectionsPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
@@ -112,7 +128,6 @@ public:
                               ? std::uint32_t(settings.getInt("reflections.spatial.samples"))
                               : 0u)
         , radius_(settings.getFloat("reflections.spatial.radius"))
-        , albedoSamples_(std::uint32_t(settings.getInt("reflections.spatial.albedo_samples")))
         , gapFill_(settings.getBool("reflections.gap_fill"))
         , temporal_(settings.getBool("reflections.temporal"))
         , alpha_(settings.getFloat("reflections.temporal.alpha"))
@@ -122,6 +137,7 @@ public:
                                : 0.0f)
         , bilateralThreshold_(settings.getFloat("reflections.bilateral.threshold"))
         , blueNoise_(blueNoiseTexture(gpu))
+        , splitSumTable_(splitSumTexture(gpu))
         , padded_(paddedExtent(resources.extent))
         , pyramid_(depthPyramid(gpu, padded_))
         , untraced_(gpu, resources.extent) // room for four layers at half resolution
@@ -142,7 +158,7 @@ public:
         , resolve_(gpu, passes_reflections_reflections_resolve_comp,
                    {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay, "shadows.visibility",
                     "ao.visibility", kReconstructed, kHitDistance},
-                   {.pushConstantBytes = sizeof(ResolveParameters), .ownImages = 1})
+                   {.pushConstantBytes = sizeof(ResolveParameters), .ownImages = 2})
         , temporalStage_(gpu, passes_reflections_reflections_temporal_comp,
                          {kReconstructed, kHitDistance, kNormalDepth,
                           kNormalDepth + kPreviousSuffix, "gbuffer.motion",
@@ -187,13 +203,12 @@ public:
         }
         {
             auto scope = context.subScope("spatial");
-            resolve_.dispatch(
-                context,
-                ResolveParameters{glm::vec4(radius_, 0.0f, 0.0f, 0.0f),
-                                  glm::uvec4(spatialSamples_, albedoSamples_,
-                                             std::uint32_t(stride_), gapFill_ ? 1u : 0u),
-                                  glm::uvec4(rpp_, 0u, 0u, 0u)},
-                extent, {blueNoise_.get()});
+            resolve_.dispatch(context,
+                              ResolveParameters{glm::vec4(radius_, 0.0f, 0.0f, 0.0f),
+                                                glm::uvec4(spatialSamples_, std::uint32_t(stride_),
+                                                           gapFill_ ? 1u : 0u, 0u),
+                                                glm::uvec4(rpp_, 0u, 0u, 0u)},
+                              extent, {blueNoise_.get(), splitSumTable_.get()});
         }
         {
             // Off: history is never valid, so the stage passes the reconstruction through.
@@ -224,13 +239,13 @@ private:
     int depth_;
     std::uint32_t spatialSamples_;
     float radius_;
-    std::uint32_t albedoSamples_;
     bool gapFill_;
     bool temporal_;
     float alpha_;
     float clipGamma_;
     float bilateralRadius_, bilateralThreshold_;
     std::unique_ptr<gpu::Texture> blueNoise_;
+    std::unique_ptr<gpu::Texture> splitSumTable_;
     vk::Extent2D padded_;
     std::unique_ptr<gpu::Texture> pyramid_;
     PixelList untraced_; // the ray pixels screen space leaves to the trace
@@ -296,8 +311,6 @@ PassRegistration registration() {
               "hits reused per pixel, from its disjoint set"},
              {"reflections.spatial.radius", SettingType::Float, 8.0, 1.0, 64.0,
               "radius of the reuse disk, full-resolution pixels"},
-             {"reflections.spatial.albedo_samples", SettingType::Int, 4.0, 1.0, 16.0,
-              "samples of the pixel's own lobe (no rays) for its specular albedo, per frame"},
              {"reflections.gap_fill", SettingType::Bool, 1.0, 0.0, 1.0,
               "the environment in the mirror direction where no hit is usable (off: black)"},
              {"reflections.temporal", SettingType::Bool, 1.0, 0.0, 1.0,

@@ -30,11 +30,17 @@ layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform readonly image2D occlu
 layout(binding = GLINT_PASS_BINDING + 6, rgba32f) uniform writeonly image2D reconstructed;
 layout(binding = GLINT_PASS_BINDING + 7, rgba32f) uniform writeonly image2D hitDistance;
 layout(binding = GLINT_PASS_BINDING + 8, r32f) uniform readonly image2D blueNoise;
+layout(binding = GLINT_PASS_BINDING + 9, rgba32f) uniform readonly image2D splitSumTable;
+
+#define GLINT_SPECULAR_ALBEDO_PARAMS
+#define GLINT_SPECULAR_ALBEDO_ARGS
+#define GLINT_SPECULAR_ALBEDO_TEXEL(x, y) imageLoad(splitSumTable, ivec2(x, y)).xyz
+#include "shading/specular_albedo.glsl"
 
 layout(push_constant) uniform Parameters {
     vec4 disk;    // x: radius in pixels
-    uvec4 counts; // x: samples (0: only the hit of the pixel's own quad), y: albedo samples,
-                  // z: ray stride (2: half resolution), w: gap fill on
+    uvec4 counts; // x: samples (0: only the hit of the pixel's own quad), y: ray stride (2: half
+                  // resolution), z: gap fill on
     uvec4 layers; // x: rays per ray pixel (stored as in reflection_ray.glsl)
 } parameters;
 
@@ -65,26 +71,13 @@ bool gatherHit(ivec2 tap, uint layer, ivec2 raySize, Surface s, SpecularLobes lo
     if (distance < kEscapedDistance * 0.5) {
         // Seen from this pixel's point: the direction to the same hit.
         vec3 origin =
-            positionAtDepth(tracedPixel(tap, frame.frame.x, int(parameters.counts.z)), colour.w);
+            positionAtDepth(tracedPixel(tap, frame.frame.x, int(parameters.counts.y)), colour.w);
         vec3 toHit = origin + ray.xyz - s.position;
         distance = length(toHit);
         direction = toHit / max(distance, 1e-6);
     }
     weight = specularLobesPdf(lobes, surfaceToLocal(s, direction)) * ray.w;
     return weight > 0.0;
-}
-
-// The specular lobe's directional albedo from `count` samples of it (no rays).
-vec3 specularAlbedo(Surface s, vec3 woLocal, uint pixelIndex, uint count) {
-    vec3 sum = vec3(0.0);
-    for (uint i = 0u; i < count; ++i) {
-        vec3 u =
-            reflectionSample(pixelIndex, frame.frame.x * count + i, frame.frame.y ^ kResolveStream);
-        BsdfSample b = sampleSpecularReflection(s.material, woLocal, u);
-        if (b.valid)
-            sum += b.weight;
-    }
-    return sum / float(count);
 }
 
 void main() {
@@ -102,12 +95,12 @@ void main() {
     vec3 woLocal = surfaceToLocal(s, wo);
     float depth = imageLoad(normalDepth, pixel).w;
     uint pixelIndex = uint(pixel.y * frameSize().x + pixel.x);
-    vec3 albedo = specularAlbedo(s, woLocal, pixelIndex, parameters.counts.y);
+    vec3 albedo = tabulatedSpecularAlbedo(s.material, woLocal);
     if (albedo == vec3(0.0)) {
         imageStore(reconstructed, pixel, vec4(0.0));
         return;
     }
-    int stride = int(parameters.counts.z);
+    int stride = int(parameters.counts.y);
     ivec2 raySize = (frameSize() + stride - 1) / stride;
     // Per quad and frame: which sample sets its pixels take and how the disk is turned.
     ivec2 quad = pixel >> 1;
@@ -132,9 +125,9 @@ void main() {
     float luminanceSquares = 0.0;
     float distanceSum = 0.0;
     uint samples = max(parameters.counts.x, 1u);
-    for (uint k = 0u; k < samples; ++k) {
-        vec2 offset =
-            parameters.counts.x == 0u ? vec2(0.0) : reconstructionOffset(set, k, angle) * radius;
+    SpiralWalk walk = startSpiral(set, angle);
+    for (uint k = 0u; k < samples; ++k, stepSpiral(walk)) {
+        vec2 offset = parameters.counts.x == 0u ? vec2(0.0) : spiralPoint(walk) * radius;
         ivec2 tap = clamp(ivec2(floor((vec2(pixel) + 0.5 + offset) / float(stride))), ivec2(0),
                           raySize - 1);
         for (uint layer = 0u; layer < parameters.layers.x; ++layer) {
@@ -161,7 +154,7 @@ void main() {
     } else if (ownRay.w > 0.0 && abs(imageLoad(rawColor, own).w - depth) <= 0.05 * depth) {
         // A lobe too narrow to weigh neighbours' directions by (a mirror): the quad's own hit.
         reflected = imageLoad(rawColor, own).rgb;
-    } else if (parameters.counts.w != 0u) {
+    } else if (parameters.counts.z != 0u) {
         // Gap fill: nothing usable nearby.
         reflected = environmentRadiance(sceneLights, reflect(-wo, s.normal));
     } else {

@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values("reflections.half_res=0", "reflections.rpp=2", "reflections.ssr=0",
                       "reflections.ssr.thickness=0.3", "reflections.ssr.max_specular=0",
                       "reflections.sample_bias=0.5", "reflections.depth=1", "reflections.spatial=0",
-                      "reflections.spatial.radius=2", "reflections.spatial.albedo_samples=1",
+                      "reflections.spatial.radius=2", "reflections.spatial.samples=4",
                       "reflections.gap_fill=0", "reflections.temporal.clip_gamma=0.5",
                       "reflections.temporal=0", "reflections.bilateral=0",
                       "reflections.bilateral.threshold=0"),

@@ -9,10 +9,12 @@ add_executable(shading_tests
   material_from_scene_test.cpp
   sampling_test.cpp
   blue_noise_test.cpp
-  bake_test.cpp)
+  bake_test.cpp
+  specular_albedo_test.cpp)
 target_compile_definitions(shading_tests PRIVATE
   GLINT_BLUE_NOISE_64="${PROJECT_SOURCE_DIR}/renderer/shading/blue_noise/blue_noise_64.txt")
-target_link_libraries(shading_tests PRIVATE glint_materials glint_blue_noise glint_material_bake GTest::gtest_main
+target_link_libraries(shading_tests PRIVATE glint_materials glint_blue_noise glint_material_bake glint_specular_albedo
+                      GTest::gtest_main
                       glint_warnings)
 # ctest runs every test in its own process. glint_scene's dependencies (OpenImageIO and its 260
 # shared libraries) are not used here; linking them only where referenced keeps a process start
