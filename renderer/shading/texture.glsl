@@ -8,11 +8,19 @@
 
 GLINT_SHADING_BEGIN
 
+// Wraps x in [-1, width] and y in [-1, height], the reach of sampleTexture's bilinear footprint,
+// by one add or subtract: an integer modulo by a run-time value costs a SIMD CPU device
+// (lavapipe) a scalar division per lane. The clamp keeps any other value inside the texture.
+GLINT_FN int wrapTexel(int i, int size) {
+    int wrapped = i < 0 ? i + size : (i >= size ? i - size : i);
+    return clamp(wrapped, 0, size - 1);
+}
+
 GLINT_FN vec4 fetchTexel(GLINT_SCENE_PARAMS IN(TextureInfo) info, int x, int y) {
     int width = int(info.placement.y);
     int height = int(info.placement.z);
-    x = ((x % width) + width) % width;
-    y = ((y % height) + height) % height;
+    x = wrapTexel(x, width);
+    y = wrapTexel(y, height);
     return GLINT_TEXEL(info.placement.x + uint(y * width + x));
 }
 

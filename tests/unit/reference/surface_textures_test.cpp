@@ -66,3 +66,30 @@ TEST(SurfaceTextures, ClearcoatTexturesScaleTheClearcoatAndTheRoughnessTextureTh
     EXPECT_FLOAT_EQ(plain.material.layers[0].parameters.y, 0.8f * 0.25f);
     EXPECT_FLOAT_EQ(plain.material.layers[1].parameters.y, 0.6f * 0.25f);
 }
+
+// sampleTexture wraps its bilinear footprint around every edge (a repeating texture), also for
+// coordinates outside [0, 1): a 3 x 2 texture of distinct texels, read directly.
+TEST(TextureSampling, BilinearFootprintWrapsAroundEveryEdge) {
+    shading::SceneData data;
+    data.textures = {shading::TextureInfo{glm::uvec4(0u, 3u, 2u, 0u)}};
+    for (int i = 0; i < 6; ++i)
+        data.texels.emplace_back(float(i), float(i * i), 0.0f, 1.0f);
+    const shading::CpuSceneView view{&data, nullptr};
+    const auto texel = [&](int x, int y) { return data.texels[std::size_t(y * 3 + x)]; };
+    // A texel centre reads that texel alone.
+    EXPECT_EQ(shading::sampleTexture(view, 0, glm::vec2(1.5f / 3.0f, 0.25f)), texel(1, 0));
+    // The corner (0, 0) lies between the last and first column and row: the mean of the four
+    // corner texels.
+    const glm::vec4 corner = (texel(2, 1) + texel(0, 1) + texel(2, 0) + texel(0, 0)) * 0.25f;
+    const glm::vec4 atCorner = shading::sampleTexture(view, 0, glm::vec2(0.0f, 0.0f));
+    for (int k = 0; k < 4; ++k)
+        EXPECT_NEAR(atCorner[k], corner[k], 1e-5f) << k;
+    // Whole periods away, negative or positive, read the same.
+    const glm::vec2 uv(0.9f, 0.6f);
+    const glm::vec4 inside = shading::sampleTexture(view, 0, uv);
+    for (const glm::vec2& shift : {glm::vec2(-2.0f, 3.0f), glm::vec2(5.0f, -1.0f)}) {
+        const glm::vec4 shifted = shading::sampleTexture(view, 0, uv + shift);
+        for (int k = 0; k < 4; ++k)
+            EXPECT_NEAR(shifted[k], inside[k], 1e-4f) << k;
+    }
+}

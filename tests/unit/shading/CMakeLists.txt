@@ -1,5 +1,6 @@
 # CPU tests of the shared shading code (the C++ build of the very headers the shaders compile).
-# Under the sanitisers (__SANITIZE_ADDRESS__) the sampling and furnace tests draw fewer samples.
+# Under the sanitisers (kUnderSanitizers, test_materials.hpp) the sampling, albedo and furnace
+# tests draw fewer samples and the scene round trip skips the two large scenes.
 add_executable(shading_tests
   test_materials.cpp
   sphere_statistics.cpp

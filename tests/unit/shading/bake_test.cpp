@@ -127,11 +127,10 @@ void expectRoundTrip(const scene::Scene& scene) {
 // The two large scenes (110k and 71k triangles) take about a second; under the sanitisers the
 // small ones, which still cover inline textures and meshes, keep the test short.
 TEST(SceneWriter, BuiltinScenesRoundTrip) {
-#ifdef __SANITIZE_ADDRESS__
-    const std::vector<std::string> names{"cornell", "glass"};
-#else
-    const std::vector<std::string> names{"cornell", "picapica", "glass", "shiny"};
-#endif
+    const std::vector<std::string> names =
+        testing::kUnderSanitizers
+            ? std::vector<std::string>{"cornell", "glass"}
+            : std::vector<std::string>{"cornell", "picapica", "glass", "shiny"};
     for (const std::string& name : names)
         expectRoundTrip(scene::loadScene(name));
 }

@@ -13,12 +13,7 @@
 namespace glint::shading::testing {
 namespace {
 
-// Fewer samples under the sanitisers, which run this suite about four times slower.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSamplingStudySamples = 100000;
-#else
-constexpr int kSamplingStudySamples = 200000;
-#endif
+constexpr int kSamplingStudySamples = kUnderSanitizers ? 100000 : 200000;
 // Family-wise false-alarm rate over all cases; the Sidak correction gives each case's threshold.
 constexpr double kFamilySignificance = 0.01;
 

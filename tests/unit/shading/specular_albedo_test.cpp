@@ -13,11 +13,7 @@
 namespace glint::shading::testing {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kAlbedoSamples = 100000;
-#else
-constexpr int kAlbedoSamples = 400000;
-#endif
+constexpr int kAlbedoSamples = kUnderSanitizers ? 100000 : 400000;
 
 glm::vec3 termsAt(float cosO, float roughness) {
     const SpecularAlbedoTable& albedoTable = specularAlbedoTable();

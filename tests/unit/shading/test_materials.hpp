@@ -12,6 +12,13 @@
 
 namespace glint::shading::testing {
 
+// The sanitisers run these suites about four times slower; studies then draw fewer samples.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderSanitizers = true;
+#else
+constexpr bool kUnderSanitizers = false;
+#endif
+
 scene::MaterialLayer coatLayer(float roughness, float ior = 1.5f, float coverage = 1.0f,
                                const glm::vec3& absorption = glm::vec3(0.0f),
                                float thickness = 0.0f);

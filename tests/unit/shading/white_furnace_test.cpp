@@ -14,11 +14,7 @@
 namespace glint::shading::testing {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr uint kFurnaceSamples = 2048u;
-#else
-constexpr uint kFurnaceSamples = 16384u;
-#endif
+constexpr uint kFurnaceSamples = kUnderSanitizers ? 2048u : 16384u;
 
 struct Albedo {
     double mean = 0.0;
