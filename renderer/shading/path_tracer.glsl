@@ -161,6 +161,10 @@ GLINT_FN PathRadiance traceRadiance(GLINT_SCENE_PARAMS IN(Ray) cameraRay, INOUT(
             addBeyondFirstVertex(radiance, shares, throughput * lobeSum(light), false);
         }
 
+        // The last vertex the path may have: no direction to sample (a layered sample with its
+        // pdf and lobes costs about as much as the rest of the vertex).
+        if (depth + 1u >= maxDepth)
+            break;
         vec3 woLocal = surfaceToLocal(surface, wo);
         BsdfLobes f;
         BsdfSample bsdf = sampleBsdfLobes(surface.material, woLocal, nextFloat3(rng), f);
