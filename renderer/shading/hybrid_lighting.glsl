@@ -97,9 +97,11 @@ GLINT_FN vec3 skyLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, IN
 // lights themselves (path_tracer.glsl's firstRayPdf). `visibility`: the sun's, the area lights'
 // and the sky's (shadow and AO signals). A near-mirror shows the sun disc through its rays, a
 // rough surface its highlight through this sample. Punctual lights, which no ray reaches, are
-// added exactly (times the local lights' visibility) instead of being sampled.
+// added exactly (times the local lights' visibility) instead of being sampled. `lobes`: the
+// surface's specularLobes seen from wo, for the reflection rays' pdf.
 GLINT_FN vec3 specularLightSample(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s,
-                                  IN(vec3) wo, IN(vec3) u, IN(vec3) visibility) {
+                                  IN(vec3) wo, IN(SpecularLobes) lobes, IN(vec3) u,
+                                  IN(vec3) visibility) {
     vec3 punctual = punctualLighting(GLINT_SCENE_ARGS lights, s, wo, kLobeSpecular) * visibility.y;
     LightSample l = sampleLight(GLINT_SCENE_ARGS lights, s.position, u);
     if (!l.valid || l.pdf <= 0.0f || l.delta)
@@ -107,7 +109,7 @@ GLINT_FN vec3 specularLightSample(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(
     vec3 woLocal = surfaceToLocal(s, wo);
     vec3 wiLocal = surfaceToLocal(s, l.direction);
     vec3 f = evaluateBsdfLobes(s.material, woLocal, wiLocal).specular;
-    float weight = powerHeuristic(l.pdf, specularReflectionPdf(s.material, woLocal, wiLocal));
+    float weight = powerHeuristic(l.pdf, specularLobesPdf(lobes, wiLocal));
     float visible =
         !l.distant ? visibility.y : (insideSun(lights, l.direction) ? visibility.x : visibility.z);
     return punctual + f * abs(wiLocal.z) * l.radiance * (weight * visible / l.pdf);

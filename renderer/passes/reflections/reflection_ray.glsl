@@ -35,11 +35,8 @@ bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sam
         return false;
     r.surface = gbufferSurface(visibility, r.pixel);
     vec3 woLocal = surfaceToLocal(r.surface, -gbufferViewDirection(r.pixel));
-    r.pixelIndex = uint(r.pixel.y * frameSize().x + r.pixel.x);
-    // At half resolution the pixel traces every fourth frame: its own count of rays indexes
-    // the sequence.
-    uint traced = stride == 2 ? frame.frame.x >> 2u : frame.frame.x;
-    r.sampleIndex = traced * rpp + layer;
+    r.pixelIndex = reflectionPixelIndex(r.pixel);
+    r.sampleIndex = reflectionSampleIndex(layer, rpp, stride);
     vec3 u = reflectionSample(r.pixelIndex, r.sampleIndex, frame.frame.y);
     // Truncating the lobe's tail: the visible normal's radius stays below sqrt(1 - bias).
     u.y *= 1.0 - sampleBias;

@@ -24,6 +24,16 @@ vec3 reflectionSample(uint pixelIndex, uint n, uint seed) {
     return vec3(x, y, z);
 }
 
+// The index of a pixel in the frame, for random streams.
+uint reflectionPixelIndex(ivec2 pixel) { return uint(pixel.y * frameSize().x + pixel.x); }
+
+// Of the traced pixel's reflection rays so far, ray `layer` of `rpp` this frame: at half
+// resolution the pixel traces every fourth frame, and its own count of rays indexes the sequence.
+uint reflectionSampleIndex(uint layer, uint rpp, int stride) {
+    uint traced = stride == 2 ? frame.frame.x >> 2u : frame.frame.x;
+    return traced * rpp + layer;
+}
+
 // With several rays per ray pixel (reflections.rpp), ray `layer` of them is stored in the raw
 // targets at the ray pixel shifted by whole ray images: layers 0 to 3 tile the full-size targets
 // 2 x 2 (at half resolution).

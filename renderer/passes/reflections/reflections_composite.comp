@@ -30,18 +30,27 @@ void main() {
     float relativeVariance = imageLoad(variance, pixel).x;
     if (surface.w > 0.0 && parameters.maxRadius > 0.0 && relativeVariance > parameters.threshold) {
         float radius = min(parameters.maxRadius, parameters.maxRadius * sqrt(relativeVariance));
+        // At most 5 x 5 taps: reach 1 and 2 take every pixel, 3 and 4 spread five taps per
+        // axis over it.
         int reach = int(ceil(radius));
-        int step = max(1, reach / 2); // at most 5 x 5 taps
+        int perSide = min(reach, 2);
+        float spacing = float(reach) / float(perSide);
         vec3 sum = vec3(0.0);
         float weightSum = 0.0;
-        for (int dy = -reach; dy <= reach; dy += step)
-            for (int dx = -reach; dx <= reach; dx += step) {
-                ivec2 tap = clamp(pixel + ivec2(dx, dy), ivec2(0), frameSize() - 1);
+        for (int j = -perSide; j <= perSide; ++j)
+            for (int i = -perSide; i <= perSide; ++i) {
+                ivec2 offset = ivec2(vec2(i, j) * spacing); // truncated: symmetric about 0
+                ivec2 tap = clamp(pixel + offset, ivec2(0), frameSize() - 1);
                 vec4 other = imageLoad(normalDepth, tap);
                 if (other.w <= 0.0)
                     continue;
-                float spatial = exp(-float(dx * dx + dy * dy) / (2.0 * radius * radius));
-                float normal = pow(max(dot(surface.xyz, other.xyz), 0.0), 32.0);
+                float spatial = exp(-dot(vec2(offset), vec2(offset)) / (2.0 * radius * radius));
+                float alignment = max(dot(surface.xyz, other.xyz), 0.0);
+                alignment *= alignment; // to the 32nd power by squaring
+                alignment *= alignment;
+                alignment *= alignment;
+                alignment *= alignment;
+                float normal = alignment * alignment;
                 float depth = exp(-abs(other.w - surface.w) / (0.02 * surface.w));
                 float w = spatial * normal * depth;
                 sum += w * imageLoad(accumulated, tap).rgb;

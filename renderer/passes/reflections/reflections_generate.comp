@@ -8,7 +8,8 @@
 // `maxSpecular` of it (they depend on the direction the hit is seen from). Every other ray is
 // listed for the trace stage; with reflections.ssr off, all are.
 // Output: colour (radiance, depth of the traced pixel) and ray (direction x hit distance,
-// 1/pdf; 1/pdf = 0: no ray) for the screen-space hits, the depth alone for the rest.
+// 1/pdf; 1/pdf = 0: no ray) for the screen-space hits; for the listed rays colour (origin,
+// depth) and ray (direction, pdf), the trace stage's input; the depth alone for the rest.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -84,8 +85,10 @@ void main() {
     }
     // Every invocation appends (a subgroup operation), listed or not.
     appendPixel(hasRay && !resolved, stored);
+    // A listed ray leaves its origin and direction for the trace stage, which replaces them
+    // with what it finds.
     if (inside && !resolved) {
-        imageStore(rawColor, stored, vec4(0.0, 0.0, 0.0, r.depth));
-        imageStore(rawRay, stored, vec4(0.0));
+        imageStore(rawColor, stored, vec4(hasRay ? r.ray.origin : vec3(0.0), r.depth));
+        imageStore(rawRay, stored, hasRay ? vec4(r.ray.direction, r.pdf) : vec4(0.0));
     }
 }

@@ -152,8 +152,7 @@ public:
                      .specialization = {kPyramidLevels},
                      .ownImages = 1,
                      .ownBuffers = 1})
-        , trace_(gpu, passes_reflections_reflections_trace_comp,
-                 {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay},
+        , trace_(gpu, passes_reflections_reflections_trace_comp, {kRawColor, kRawRay},
                  {.pushConstantBytes = sizeof(RayParameters), .ownBuffers = 1})
         , resolve_(gpu, passes_reflections_reflections_resolve_comp,
                    {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay, "shadows.visibility",

@@ -165,6 +165,6 @@ void main() {
     vec3 u = vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng));
     vec3 lightVisibility =
         vec3(GLINT_LOAD_CLAMPED(shadows, pixel).xy, GLINT_LOAD_CLAMPED(occlusion, pixel).x);
-    result += specularLightSample(sceneLights, s, wo, u, lightVisibility);
+    result += specularLightSample(sceneLights, s, wo, lobes, u, lightVisibility);
     imageStore(reconstructed, pixel, vec4(result, variance));
 }

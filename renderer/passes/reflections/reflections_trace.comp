@@ -1,26 +1,24 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Reflection rays traced through the scene, over the rays the generate stage listed
-// (those screen space left unresolved; all of them with reflections.ssr off). Each ray
-// (reflection_ray.glsl) continues with the path tracer's estimator, the reference's hit
-// shading, for `reflections.depth` vertices; the lights it reaches directly are MIS-weighted
-// against the resolve's light sample.
-// Output: colour (radiance, depth of the traced pixel) and ray (direction x hit distance,
-// 1/pdf).
+// (those screen space left unresolved; all of them with reflections.ssr off), each read from
+// where that stage left it (origin and direction drawn by reflection_ray.glsl). Each ray
+// continues with the path tracer's estimator, the reference's hit shading, for
+// `reflections.depth` vertices; the lights it reaches directly are MIS-weighted against the
+// resolve's light sample.
+// Output, in place of the ray: colour (radiance, depth of the traced pixel) and ray (direction
+// x hit distance, 1/pdf).
 
 layout(local_size_x = 64) in;
 
-#include "passes/gbuffer/gbuffer.glsl"
+#include "passes/reflections/reconstruction_pattern.glsl"
+#include "passes/reflections/reflections.glsl"
 #include "shading/path_tracer.glsl"
 
-layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
-layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D normalDepth;
-layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform writeonly image2D rawColor;
-layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform writeonly image2D rawRay;
-#define GLINT_PIXEL_LIST_BINDING (GLINT_PASS_BINDING + 4)
+layout(binding = GLINT_PASS_BINDING + 0, rgba32f) uniform image2D rawColor;
+layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform image2D rawRay;
+#define GLINT_PIXEL_LIST_BINDING (GLINT_PASS_BINDING + 2)
 #include "pipeline/pixel_list.glsl"
-
-#include "passes/reflections/reflection_ray.glsl"
 
 layout(push_constant) uniform Parameters {
     vec4 sampling; // x: sample bias (share of the lobe's tail cut off)
@@ -37,17 +35,24 @@ void main() {
     uvec2 layerPlace = uvec2(greaterThanEqual(stored, raySize));
     uint layer = layerPlace.x + 2u * layerPlace.y;
     ivec2 rayPixel = stored - rayLayerOffset(layer, raySize);
-    ReflectionRay r;
-    if (!reflectionRayOf(rayPixel, layer, parameters.layers.x, parameters.rays.x,
-                         parameters.sampling.x, r))
-        return;
+    vec4 origin = imageLoad(rawColor, stored);
+    vec4 direction = imageLoad(rawRay, stored);
+    Ray ray;
+    ray.origin = origin.xyz;
+    ray.tMin = 0.0;
+    ray.direction = direction.xyz;
+    ray.tMax = kDistantLight;
+    float pdf = direction.w;
+    uint pixelIndex =
+        reflectionPixelIndex(tracedPixel(rayPixel, frame.frame.x, parameters.rays.x));
+    uint sampleIndex = reflectionSampleIndex(layer, parameters.layers.x, parameters.rays.x);
     // The path tracer's estimator from here on, the lights it reaches weighed against the
     // resolve's light sample: the hit's emission and lights, and what its own lobes reflect
     // (a smooth wall seen in the floor shows the sky) for `depth` vertices.
-    Rng rng = makeRng(r.pixelIndex, r.sampleIndex, frame.frame.y ^ kHitShadingStream);
+    Rng rng = makeRng(pixelIndex, sampleIndex, frame.frame.y ^ kHitShadingStream);
     uint rays = 0u;
-    PathRadiance path = traceRadiance(r.ray, rng, uint(parameters.rays.w), rays, r.pdf);
+    PathRadiance path = traceRadiance(ray, rng, uint(parameters.rays.w), rays, pdf);
     float distance = min(path.firstDistance, kEscapedDistance);
-    imageStore(rawColor, stored, vec4(pathTotal(path), r.depth));
-    imageStore(rawRay, stored, vec4(r.ray.direction * distance, 1.0 / r.pdf));
+    imageStore(rawColor, stored, vec4(pathTotal(path), origin.w));
+    imageStore(rawRay, stored, vec4(ray.direction * distance, 1.0 / pdf));
 }
