@@ -41,10 +41,12 @@ bool screenSpaceRadiance(ivec2 pixel, out vec3 radiance) {
     radiance = vec3(0.0);
     if (parameters.layers.y == 0u)
         return false;
-    Surface s = gbufferSurface(imageLoad(visibilityTarget, pixel), pixel);
     // Light sampled by the resolve (emitters), or seen through (glass, translucent sheets),
-    // depends on more than the frame's colour shows.
-    if (s.emitting || s.transmissive || materialIsTranslucent(s.material))
+    // depends on more than the frame's colour shows. Its material tells, without the surface:
+    // an emission factor above zero counts as emitting whatever its texture and side.
+    TriangleData triangle = sceneTriangle(imageLoad(visibilityTarget, pixel).x - 1u);
+    Material m = sceneMaterial(uint(triangle.info.x + 0.5));
+    if (luminance(vec3(m.emission)) > 0.0 || materialIsTransmissive(m) || materialIsTranslucent(m))
         return false;
     vec2 previous = vec2(pixel) + vec2(0.5) + imageLoad(motion, pixel).xy;
     ivec2 tap = ivec2(floor(previous));
