@@ -51,10 +51,32 @@ float quadNoise(ivec2 quad, uint frameIndex) {
     return fract(noise + 0.61803398875 * float(frameIndex));
 }
 
+// Where a ray pixel's ray left from, relative to the resolved pixel's surface point: the
+// traced pixel's view ray (tracedPixel, positionAtDepth) is affine in the ray pixel, so the
+// gather steps it from ray pixel (0, 0) instead of rebuilding each tap's from its coordinates.
+struct TapOrigins {
+    vec3 cameraFromSurface; // camera position - the surface point
+    vec3 firstView;         // unnormalised view ray of ray pixel (0, 0)'s traced pixel
+    vec3 viewPerX;          // its change per ray pixel in x
+    vec3 viewPerY;          // and in y
+};
+
+TapOrigins tapOrigins(vec3 surfacePoint, int stride) {
+    TapOrigins t;
+    t.cameraFromSurface = vec3(frame.camera.position) - surfacePoint;
+    vec2 ndc = pixelNdc(tracedPixel(ivec2(0), frame.frame.x, stride));
+    t.firstView = vec3(frame.camera.forward) + ndc.x * vec3(frame.camera.right) -
+                  ndc.y * vec3(frame.camera.up);
+    vec2 ndcPerRayPixel = 2.0 * float(stride) / vec2(frameSize());
+    t.viewPerX = ndcPerRayPixel.x * vec3(frame.camera.right);
+    t.viewPerY = -ndcPerRayPixel.y * vec3(frame.camera.up);
+    return t;
+}
+
 // Ray `layer` of ray pixel `tap`'s contribution to `pixel`'s estimate: false when it cannot
 // be used.
 bool gatherHit(ivec2 tap, uint layer, ivec2 raySize, Surface s, SpecularLobes lobes, float depth,
-               out vec3 radiance, out float weight, out float distance) {
+               TapOrigins origins, out vec3 radiance, out float weight, out float distance) {
     ivec2 stored = tap + rayLayerOffset(layer, raySize);
     radiance = vec3(0.0);
     weight = 0.0;
@@ -70,9 +92,9 @@ bool gatherHit(ivec2 tap, uint layer, ivec2 raySize, Surface s, SpecularLobes lo
     vec3 direction = ray.xyz / distance;
     if (distance < kEscapedDistance * 0.5) {
         // Seen from this pixel's point: the direction to the same hit.
-        vec3 origin =
-            positionAtDepth(tracedPixel(tap, frame.frame.x, int(parameters.counts.y)), colour.w);
-        vec3 toHit = origin + ray.xyz - s.position;
+        vec3 view = origins.firstView + float(tap.x) * origins.viewPerX +
+                    float(tap.y) * origins.viewPerY;
+        vec3 toHit = origins.cameraFromSurface + view * colour.w + ray.xyz;
         distance = length(toHit);
         direction = toHit / max(distance, 1e-6);
     }
@@ -126,15 +148,18 @@ void main() {
     float distanceSum = 0.0;
     uint samples = max(parameters.counts.x, 1u);
     SpiralWalk walk = startSpiral(set, angle);
+    TapOrigins origins = tapOrigins(s.position, stride);
+    float rayPixelsPerPixel = 1.0 / float(stride); // exact: stride is 1 or 2
     for (uint k = 0u; k < samples; ++k, stepSpiral(walk)) {
         vec2 offset = parameters.counts.x == 0u ? vec2(0.0) : spiralPoint(walk) * radius;
-        ivec2 tap = clamp(ivec2(floor((vec2(pixel) + 0.5 + offset) / float(stride))), ivec2(0),
-                          raySize - 1);
+        ivec2 tap = clamp(ivec2(floor((vec2(pixel) + 0.5 + offset) * rayPixelsPerPixel)),
+                          ivec2(0), raySize - 1);
         for (uint layer = 0u; layer < parameters.layers.x; ++layer) {
             vec3 radiance;
             float weight;
             float distance;
-            if (!gatherHit(tap, layer, raySize, s, lobes, depth, radiance, weight, distance))
+            if (!gatherHit(tap, layer, raySize, s, lobes, depth, origins, radiance, weight,
+                           distance))
                 continue;
             sum += radiance * weight;
             weightSum += weight;
