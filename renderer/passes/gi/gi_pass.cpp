@@ -40,10 +40,16 @@ struct CacheParameters {
     glm::uvec4 tracing;
 };
 
-// Cubic cells over the scene's detail bounds grown by 5%, `perAxis` probes along the longest
-// side, at least two along every other (probe centres in the cells), at most kMaxProbes.
-shading::ProbeGrid probeGrid(const GpuScene& scene, int perAxis) {
-    glm::vec3 low = scene.detailMin(), high = scene.detailMax();
+// Cubic cells over the scene's detail bounds and the camera (inside the scene's bounds) grown
+// by 5%, `perAxis` probes along the longest side, at least two along every other (probe centres
+// in the cells), at most kMaxProbes. The camera's side matters: the ground between the camera
+// and the detail fills the lower part of the view, and a point outside the grid would take the
+// irradiance of the border probes, beside the detail and lit by it (on `glass`, 4x the
+// reference's GI on the near floor).
+shading::ProbeGrid probeGrid(const GpuScene& scene, glm::vec3 camera, int perAxis) {
+    const glm::vec3 eye = glm::clamp(camera, scene.boundsMin(), scene.boundsMax());
+    glm::vec3 low = glm::min(scene.detailMin(), eye);
+    glm::vec3 high = glm::max(scene.detailMax(), eye);
     const glm::vec3 margin = 0.05f * (high - low);
     low -= margin;
     high += margin;
@@ -65,7 +71,9 @@ class GiPass : public Pass {
 public:
     GiPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : targets_(&resources.targets)
-        , grid_(probeGrid(*resources.scene, settings.getInt("gi.probes")))
+        // Sized once, for the camera the pass starts with: a camera cut keeps the grid.
+        , grid_(
+              probeGrid(*resources.scene, resources.camera.position, settings.getInt("gi.probes")))
         , probeCount_(std::uint32_t(grid_.counts.x * grid_.counts.y * grid_.counts.z))
         , raysPerProbe_(std::uint32_t(settings.getInt("gi.rays_per_probe")))
         , hysteresis_(settings.getFloat("gi.hysteresis"))

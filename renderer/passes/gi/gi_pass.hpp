@@ -1,6 +1,6 @@
 #pragma once
 // Dynamic diffuse global illumination with no precomputation: a world-space grid of probes
-// over the scene's detail bounds, updated every frame by rays traced from each probe, whose
+// over the scene's detail bounds and the camera, updated every frame by rays traced from each probe, whose
 // hits are lit by one light sample and by the cache itself (each update adds a bounce), kept as
 // spherical-harmonic irradiance and octahedral distance moments (probe_grid.glsl). Every pixel
 // then takes the irradiance of its eight surrounding probes, weighted by Chebyshev visibility so

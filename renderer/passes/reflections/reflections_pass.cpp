@@ -302,8 +302,9 @@ PassRegistration registration() {
               "are seen from the camera, not from the reflector)"},
              {"reflections.sample_bias", SettingType::Float, 0.0, 0.0, 0.9,
               "share of the GGX lobe's tail left unsampled: less noise, some lost glossy spread"},
-             {"reflections.depth", SettingType::Int, 2.0, 1.0, 8.0,
-              "path vertices a reflection ray follows (1: the light at its hit only)"},
+             {"reflections.depth", SettingType::Int, 4.0, 1.0, 8.0,
+              "path vertices a reflection ray follows (1: the light at its hit only; 4 keeps "
+              "mirrors seen in mirrors lit)"},
              {"reflections.spatial", SettingType::Bool, 1.0, 0.0, 1.0,
               "spatial reconstruction from neighbouring hits (off: each pixel its quad's own hit)"},
              {"reflections.spatial.samples", SettingType::Int, 16.0, 1.0, 16.0,
@@ -316,8 +317,9 @@ PassRegistration registration() {
               "temporal accumulation reprojected by surface and by reflected hit"},
              {"reflections.temporal.alpha", SettingType::Float, 0.1, 0.01, 1.0,
               "weight of the new frame in the history"},
-             {"reflections.temporal.clip_gamma", SettingType::Float, 2.0, 0.25, 8.0,
-              "half-width of the history's clip box, in standard deviations of the neighbourhood"},
+             {"reflections.temporal.clip_gamma", SettingType::Float, 4.0, 0.25, 8.0,
+              "half-width of the history's clip box, in standard deviations of the neighbourhood "
+              "(narrower boxes clip the reconstruction's rare bright hits and darken it)"},
              {"reflections.bilateral", SettingType::Bool, 1.0, 0.0, 1.0,
               "bilateral cleanup where the variance is high"},
              {"reflections.bilateral.radius", SettingType::Float, 4.0, 1.0, 16.0,

@@ -1,5 +1,6 @@
 // The GI pass: the probe cache's shared math, a closed form (a glowing closed box), the Cornell
-// box against the reference's own GI component, every switch, determinism.
+// box against the reference's own GI component, the near ground of `glass`, every switch,
+// determinism.
 #include "gpu_test_fixture.hpp"
 #include "hybrid_render.hpp"
 #include "image/components.hpp"
@@ -179,6 +180,29 @@ TEST_F(GpuTest, GiOnTheCornellBoxMatchesTheReferencesGiComponent) {
                 << "block at " << bx << ", " << by;
         }
     EXPECT_GE(blocks, 10);
+}
+
+TEST_F(GpuTest, GiOnTheGroundBetweenTheCameraAndTheObjectsFollowsTheReference) {
+    // `glass`: a 20 m floor under objects a few metres wide, seen from 6.5 m away. The bottom
+    // third of the view is floor nearer the camera than any object; a grid over the objects
+    // alone left it outside, lit by the border probes beside the objects.
+    const scene::Scene scene = scene::loadScene("glass");
+    const vk::Extent2D extent(64, 36);
+    const image::Image hybrid = giOf(renderHybrid(gpu(), scene, extent, {}, 10).hdr);
+    const image::Image reference = giOf(referenceRender(scene, extent, 256));
+    double ours = 0.0, theirs = 0.0;
+    for (std::uint32_t y = 2 * extent.height / 3; y < extent.height; ++y)
+        for (std::uint32_t x = 0; x < extent.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t p = (y * extent.width + x) * 3 + c;
+                ours += hybrid.pixels[p];
+                theirs += reference.pixels[p];
+            }
+    std::printf("[near floor] gi %.5f, reference %.5f: %.2fx\n", ours, theirs, ours / theirs);
+    // Measured: 0.73x (the probe spacing leaves it somewhat dark); 2.19x with the grid
+    // over the objects only. The bounds fail the old grid and leave room for the spacing.
+    EXPECT_GT(ours, 0.5 * theirs);
+    EXPECT_LT(ours, 1.5 * theirs);
 }
 
 TEST_F(GpuTest, GiDoesNotLeakIntoASealedRoomBesideASunlitYard) {
