@@ -46,16 +46,17 @@ public:
                      {resultTarget(name), kColorTarget}) {}
 
     void record(PassContext& context) override {
+        // A scene without the pass's materials has nothing to trace: its first frame clears the
+        // raw signal (select writes 0 everywhere) and, through the denoiser, the result; later
+        // frames would only denoise and add those zeros again, so they record nothing.
+        if (!present_ && cleared_)
+            return;
         {
-            // Only the pixels of the pass's materials are traced. A scene without them
-            // traces nothing: its raw signal is cleared once (select writes 0 everywhere) and
-            // left.
+            // Only the pixels of the pass's materials are traced.
             auto scope = context.subScope("trace");
-            if (present_ || !cleared_) {
-                pixels_.reset(context.cmd);
-                select_.dispatch(context, context.resources.extent, {pixels_.buffer()});
-                pixels_.finish(context.cmd);
-            }
+            pixels_.reset(context.cmd);
+            select_.dispatch(context, context.resources.extent, {pixels_.buffer()});
+            pixels_.finish(context.cmd);
             if (present_)
                 trace_.dispatchOverList(context, tracing_, pixels_);
             cleared_ = true;
@@ -74,7 +75,7 @@ private:
     std::string name_;
     glm::uvec4 tracing_;
     bool present_;         // the scene has materials of this pass
-    bool cleared_ = false; // the raw signal has been written once
+    bool cleared_ = false; // the raw signal and the result have been written once
     PixelList pixels_;     // those of the pass's materials
     ComputeStage select_;
     ComputeStage trace_;

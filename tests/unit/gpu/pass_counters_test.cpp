@@ -111,3 +111,19 @@ TEST_F(GpuTest, CountsOfARerunAreIdentical) {
     EXPECT_GT(first.counts.at("shadows").at("rays"), 0u);
     EXPECT_GT(first.counts.at("ao").at("bvh_nodes"), first.counts.at("ao").at("rays"));
 }
+
+TEST_F(GpuTest, TransmissionPassesRecordNothingAfterTheFirstFrameOfASceneWithoutTheirMaterials) {
+    if (!gpu().pipelineStatistics())
+        GTEST_SKIP() << "no pipeline statistics on this device";
+    // Cornell has neither glass nor translucent surfaces: after the first frame has cleared
+    // their results, the two passes would only denoise and add zeros.
+    const CountedRun cornell =
+        run(gpu(), scene::loadScene("cornell"), {64, 36}, RenderMode::Hybrid, {});
+    EXPECT_EQ(cornell.counts.at("transparency").at("compute_invocations"), 0u);
+    EXPECT_EQ(cornell.counts.at("translucency").at("compute_invocations"), 0u);
+    // Glass has both, and both keep working on every frame.
+    const CountedRun glass =
+        run(gpu(), scene::loadScene("glass"), {64, 36}, RenderMode::Hybrid, {});
+    EXPECT_GT(glass.counts.at("transparency").at("compute_invocations"), 0u);
+    EXPECT_GT(glass.counts.at("translucency").at("compute_invocations"), 0u);
+}
