@@ -30,6 +30,7 @@ add_executable(gpu_tests
   gpu/transparency_test.cpp
   gpu/motion_test.cpp
   gpu/punctual_lights_test.cpp
+  gpu/sky_visibility_test.cpp
   gpu/hybrid_render.cpp
   gpu/test_pass/copy_pass.cpp)
 glint_add_shaders(gpu_tests gpu/pattern.comp gpu/busy.comp gpu/test_pass/copy_target.comp)

@@ -55,13 +55,16 @@ PassRegistration registration() {
          true,
          {.creates = {{kRaw, kSignalFormat, TargetScale::Full, false,
                        vk::ImageUsageFlagBits::eStorage,
-                       "traced occlusion before denoising (.w: traced this frame)"},
+                       "traced openness before denoising (.x; .y, .z: sky-weighted; .w: traced "
+                       "this frame)"},
                       {kVisibility, kSignalFormat, TargetScale::Full, false,
-                       vk::ImageUsageFlagBits::eStorage, "denoised ambient visibility (.x)"}},
+                       vk::ImageUsageFlagBits::eStorage,
+                       "denoised ambient visibility (.x) and sky visibility (.y / .z)"}},
           .reads = {required("gbuffer.visibility"), required("gbuffer.normal_depth")}},
          &constructPass<AoPass>,
          {raysPerPixelSetting("ao.rpp"),
-          {"ao.radius", SettingType::Float, 1.0, 0.01, 1000.0, "occlusion distance, scene units"},
+          {"ao.radius", SettingType::Float, 3.0, 0.01, 1000.0,
+           "occlusion distance, scene units (the sky beyond it counts as open)"},
           choiceSetting("ao.mode", {"raytrace", "ssao"}, 0,
                         "rays against the BVH or samples of the depth buffer")}});
 }

@@ -1,14 +1,17 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Ambient occlusion per pixel, before denoising: the fraction of cosine-distributed directions
-// around the shading normal that are open for `radius` scene units. Ray traced against the BVH,
-// or, in screen-space mode, by testing points of the same directions against the G-buffer depth
-// (a sample is occluded when the visible surface at its pixel lies in front of it by less than
-// the radius). .w is 1 where this pixel traced this frame.
+// around the shading normal that are open for `radius` scene units (.x), and the same open
+// directions weighted by the sky's luminance in them (.y) with the weights' sum (.z), whose ratio
+// the sky light takes (sky_visibility.glsl; the denoiser filters all three alike). Ray traced
+// against the BVH, or, in screen-space mode, by testing points of the same directions against
+// the G-buffer depth (a sample is occluded when the visible surface at its pixel lies in front
+// of it by less than the radius). .w is 1 where this pixel traced this frame.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "passes/gbuffer/gbuffer.glsl"
+#include "shading/lights.glsl"
 
 layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D visibilityTarget;
 layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform writeonly image2D raw;
@@ -60,18 +63,25 @@ void main() {
     Rng rng = makeRng(uint(pixel.y * frameSize().x + pixel.x), frame.frame.x, frame.frame.y ^ kAoStream);
     float radius = parameters.radius.x;
     float open = 0.0;
+    float openSky = 0.0;
+    float sky = 0.0;
     for (uint i = 0u; i < parameters.rays.x; ++i) {
         vec3 local = sampleCosineHemisphere(vec2(nextFloat(rng), nextFloat(rng)));
         vec3 direction = normalize(surfaceToWorld(s, local));
         if (dot(direction, s.geometricNormal) <= 0.0)
             continue; // into the surface itself
+        bool isOpen;
         if (kScreenSpace == 1u) {
             // Points spread through the hemisphere's volume, denser near the surface.
             float u = nextFloat(rng);
-            open += openOnScreen(s, direction, radius * max(u * u, 0.05), radius) ? 1.0 : 0.0;
+            isOpen = openOnScreen(s, direction, radius * max(u * u, 0.05), radius);
         } else {
-            open += openByRay(s, direction, radius) ? 1.0 : 0.0;
+            isOpen = openByRay(s, direction, radius);
         }
+        float skyLuminance = luminance(environmentRadiance(sceneLights, direction));
+        open += isOpen ? 1.0 : 0.0;
+        openSky += isOpen ? skyLuminance : 0.0;
+        sky += skyLuminance;
     }
-    imageStore(raw, pixel, vec4(open / float(parameters.rays.x), 0.0, 0.0, 1.0));
+    imageStore(raw, pixel, vec4(vec3(open, openSky, sky) / float(parameters.rays.x), 1.0));
 }

@@ -2,10 +2,12 @@
 #extension GL_GOOGLE_include_directive : require
 // Direct lighting of every G-buffer pixel with its full layered material: emission, the sun
 // times its shadow visibility, local lights, area and punctual (unshadowed estimate times their
-// visibility ratio) and the sky times the ambient occlusion. Pixels with no surface show the sky and sun disc.
+// visibility ratio) and the sky times its visibility from the AO signal (sky_visibility.glsl).
+// Pixels with no surface show the sky and sun disc.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "passes/ao/sky_visibility.glsl"
 #include "passes/gbuffer/gbuffer.glsl"
 #include "shading/hybrid_lighting.glsl"
 
@@ -35,7 +37,7 @@ void main() {
     vec3 direction = gbufferViewDirection(pixel);
     SceneLights lights = sceneLights;
     vec4 shadow = GLINT_LOAD_CLAMPED(shadows, pixel);
-    float ao = GLINT_LOAD_CLAMPED(occlusion, pixel).x;
+    float ao = skyVisibility(GLINT_LOAD_CLAMPED(occlusion, pixel));
     if (gbufferIsSky(visibility)) {
         imageStore(hdrColor, pixel, vec4(escapedRadiance(lights, direction), 1.0));
         return;

@@ -15,6 +15,7 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "passes/ao/sky_visibility.glsl"
 #include "passes/gbuffer/gbuffer.glsl"
 #include "passes/reflections/reconstruction_pattern.glsl"
 #include "passes/reflections/reflections.glsl"
@@ -188,8 +189,8 @@ void main() {
     vec3 result = reflected * albedo;
     Rng rng = makeRng(pixelIndex, frame.frame.x, frame.frame.y ^ kResolveStream);
     vec3 u = vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng));
-    vec3 lightVisibility =
-        vec3(GLINT_LOAD_CLAMPED(shadows, pixel).xy, GLINT_LOAD_CLAMPED(occlusion, pixel).x);
+    vec3 lightVisibility = vec3(GLINT_LOAD_CLAMPED(shadows, pixel).xy,
+                                skyVisibility(GLINT_LOAD_CLAMPED(occlusion, pixel)));
     result += specularLightSample(sceneLights, s, wo, lobes, u, lightVisibility);
     imageStore(reconstructed, pixel, vec4(result, variance));
 }

@@ -158,9 +158,9 @@ TEST_F(GpuTest, AmbientOcclusionIsOneInTheOpenLowerInACornerAndMatchesEmbree) {
     s.camera.verticalFovDegrees = 60.0f;
     const vk::Extent2D extent(48, 32);
     const float radius = 1.0f;
-    const HybridRender render =
-        renderHybrid(gpu(), s, extent, {"ao.rpp=16", "ao.denoise=0", "taa=0", "shadows=0"}, 1,
-                     {"ao.visibility", "gbuffer.normal_depth"});
+    const HybridRender render = renderHybrid(
+        gpu(), s, extent, {"ao.rpp=16", "ao.radius=1", "ao.denoise=0", "taa=0", "shadows=0"}, 1,
+        {"ao.visibility", "gbuffer.normal_depth"});
     const image::Image& ao = render.targets.at("ao.visibility");
 
     // Embree's estimate at the same points: 1024 cosine-distributed rays of the same length.
