@@ -12,6 +12,7 @@ const std::string kNormalDepth = "gbuffer.normal_depth";
 
 struct TemporalParameters {
     float alpha;
+    float clipGamma; // 0: no clipping
     std::uint32_t historyValid;
 };
 
@@ -29,7 +30,7 @@ std::string scratchTarget(const std::string& owner) {
 
 } // namespace
 
-PassRegistration SignalDenoiser::addTo(PassRegistration pass, int spatialPasses) {
+PassRegistration SignalDenoiser::addTo(PassRegistration pass, int spatialPasses, double clipGamma) {
     const std::string& owner = pass.name;
     pass.io = combine(
         std::move(pass.io),
@@ -46,6 +47,9 @@ PassRegistration SignalDenoiser::addTo(PassRegistration pass, int spatialPasses)
           "temporal + spatial denoising of the " + owner + " signal"},
          {owner + ".denoise.temporal_alpha", SettingType::Float, 0.1, 0.01, 1.0,
           "weight of the new frame in the temporal average (1: no history)"},
+         {owner + ".denoise.clip_gamma", SettingType::Float, clipGamma, 0.0, 8.0,
+          "half-width of the box of this frame's 3x3 rays the history is clipped to, in their "
+          "standard deviations (0: no clipping; a change then fades in over 1 / alpha frames)"},
          {owner + ".denoise.spatial_passes", SettingType::Int, double(spatialPasses), 0.0, 4.0,
           "edge-aware a-trous filter iterations (0: temporal only)"}});
     return pass;
@@ -67,6 +71,7 @@ SignalDenoiser::SignalDenoiser(gpu::Context& gpu, const Settings& settings,
                {.pushConstantBytes = sizeof(SpatialParameters)})
     , enabled_(settings.getBool(owner + ".denoise"))
     , alpha_(settings.getFloat(owner + ".denoise.temporal_alpha"))
+    , clipGamma_(settings.getFloat(owner + ".denoise.clip_gamma"))
     , spatialPasses_(settings.getInt(owner + ".denoise.spatial_passes"))
     // A 5x5 kernel reaches a traced pixel within 2 pixels; sparser patterns need wider taps.
     , fillStep_(raysPeriod >= 8 ? 2 : 1) {}
@@ -85,9 +90,10 @@ void SignalDenoiser::record(PassContext& context) const {
     }
     {
         auto scope = context.subScope("temporal");
-        temporal_.dispatch(context,
-                           TemporalParameters{alpha_, context.historyValid(accumulated_) ? 1u : 0u},
-                           context.resources.extent);
+        temporal_.dispatch(
+            context,
+            TemporalParameters{alpha_, clipGamma_, context.historyValid(accumulated_) ? 1u : 0u},
+            context.resources.extent);
     }
     auto scope = context.subScope("spatial");
     if (spatialPasses_ == 0) {

@@ -23,7 +23,11 @@ public:
     // targets it creates (its history `<owner>.denoise.accumulated` and a scratch image) and
     // reads (the G-buffer's normals, depth and motion), and the keys `<owner>.denoise`,
     // `.temporal_alpha`, `.spatial_passes` (default `spatialPasses`).
-    static PassRegistration addTo(PassRegistration owner, int spatialPasses = 2);
+    // `clipGamma`: the default of `.clip_gamma`; 0 (no clip) where nine neighbouring rays often
+    // agree by chance while the true mean lies between their values (AO's cosine rays,
+    // transmitted radiance): there the clip biases the history towards the extremes.
+    static PassRegistration addTo(PassRegistration owner, int spatialPasses = 2,
+                                  double clipGamma = 0.0);
 
 private:
     void spatial(PassContext& context, const std::string& source, const std::string& destination,
@@ -33,6 +37,7 @@ private:
     ComputeStage temporal_, spatial_;
     bool enabled_;
     float alpha_;
+    float clipGamma_;
     int spatialPasses_;
     int fillStep_;
 };

@@ -138,6 +138,11 @@ private:
 
 } // namespace
 
+// Shadow rays mostly agree (the sun's disc is small, an umbra or a lit floor is unanimous), so
+// clipping the history to them shows a moved shadow at once and only the penumbra keeps its
+// history.
+constexpr double kShadowClipGamma = 1.0;
+
 PassRegistration registration() {
     return SignalDenoiser::addTo(
         {"shadows",
@@ -158,7 +163,8 @@ PassRegistration registration() {
           {"shadows.map_size", SettingType::Int, 2048.0, 256.0, 8192.0,
            "shadow map resolution (raster mode)"},
           {"shadows.map_distance", SettingType::Float, 30.0, 0.1, 1e6,
-           "view distance the shadow map covers (raster mode); beyond it the sun is unshadowed"}}});
+           "view distance the shadow map covers (raster mode); beyond it the sun is unshadowed"}}},
+        2, kShadowClipGamma);
 }
 
 } // namespace glint::shadows

@@ -272,3 +272,62 @@ TEST_F(GpuTest, GiCatchesUpWithAMovedBlockWithinTenFrames) {
     EXPECT_GE(lag, 1);
     EXPECT_LE(lag, 10);
 }
+
+TEST_F(GpuTest, AMovedBlocksShadowFollowsWithinTwoFrames) {
+    // At 0.5 s (after frame 15) the Cornell box's tall block jumps from the red side to the
+    // green side. Lag: frames after the jump until the denoised visibility of the ceiling light
+    // is within 0.02 (4x4-block error) of the pipeline's own settled visibility of the new pose;
+    // the settled images differ by 0.003 from frame to frame. Without the history's clip to
+    // this frame's rays the old shadow fades over about ten frames.
+    scene::Scene scene = scene::makeCornell();
+    for (scene::Instance& instance : scene.instances)
+        if (scene.meshes[instance.mesh].name == "tall block")
+            instance.motion.keys = {{0.5f, {}},
+                                    {0.5f, scene::Trs{.translation = {-0.2f, 0.0f, 0.09f}}}};
+    const vk::Extent2D extent{64, 48};
+    const std::string visibility = "shadows.visibility";
+    auto lightError = [](const image::Image& test, const image::Image& settled) {
+        constexpr int block = 4;
+        constexpr int localLights = 1; // .x: sun, .y: local lights
+        double error = 0.0, total = 0.0;
+        for (int by = 0; by + block <= test.height; by += block)
+            for (int bx = 0; bx + block <= test.width; bx += block) {
+                double sumTest = 0.0, sumSettled = 0.0;
+                for (int y = by; y < by + block; ++y)
+                    for (int x = bx; x < bx + block; ++x) {
+                        sumTest += test.at(x, y, localLights);
+                        sumSettled += settled.at(x, y, localLights);
+                    }
+                error += std::abs(sumTest - sumSettled);
+                total += sumSettled;
+            }
+        return error / total;
+    };
+    auto lagWith = [&](const std::string& clip) {
+        const std::vector<std::string> lean = {"taa=0", "gi=0", "reflections=0", clip};
+        const image::Image settled =
+            renderHybrid(gpu(), scene::posedAt(scene, 1.0f), extent, lean, 40, {visibility})
+                .targets.at(visibility);
+        Settings settings = defaultSettings();
+        settings.assign("objects.animate=1");
+        for (const std::string& assignment : lean)
+            settings.assign(assignment);
+        FrameLoop loop(gpu(), extent, settings, RenderMode::Hybrid, &scene);
+        loop.run({.frames = 16});
+        for (int frame = 1; frame <= 12; ++frame) {
+            loop.run({.frames = 1});
+            const double error = lightError(*loop.readTarget(visibility), settled);
+            std::printf("%s, frame %d after the jump: %.3f\n", clip.c_str(), frame, error);
+            if (frame == 1 && clip.ends_with("clip_gamma=0")) {
+                EXPECT_GT(error, 0.03) << "the jump must show for the lag to mean anything";
+            }
+            if (error <= 0.02)
+                return frame;
+        }
+        return 13; // more than the frames watched
+    };
+    EXPECT_GT(lagWith("shadows.denoise.clip_gamma=0"), 4);
+    const int lag = lagWith("shadows.denoise=1"); // the default clip
+    EXPECT_GE(lag, 1);
+    EXPECT_LE(lag, 2);
+}
