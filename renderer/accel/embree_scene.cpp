@@ -1,5 +1,6 @@
 #include "accel/embree_scene.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <tbb/parallel_for.h>
@@ -137,6 +138,51 @@ void EmbreeScene::occludedAll(std::span<const shading::Ray> rays,
         for (std::size_t i = range.begin(); i != range.end(); ++i)
             occluded[i] = this->occluded(rays[i]) ? 1 : 0;
     });
+}
+
+void EmbreeScene::intersectAllInPackets(std::span<const shading::Ray> rays,
+                                        std::span<shading::Hit> hits) const {
+    constexpr std::size_t kWidth = 8;
+    const std::size_t packets = (rays.size() + kWidth - 1) / kWidth;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, packets, kGrain / kWidth), [&](auto range) {
+            RTCIntersectContext context;
+            rtcInitIntersectContext(&context);
+            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+            for (std::size_t p = range.begin(); p != range.end(); ++p) {
+                alignas(32) int valid[kWidth];
+                alignas(32) RTCRayHit8 packet{};
+                for (std::size_t lane = 0; lane < kWidth; ++lane) {
+                    const std::size_t i = p * kWidth + lane;
+                    valid[lane] = i < rays.size() ? -1 : 0;
+                    const shading::Ray& ray = rays[std::min(i, rays.size() - 1)];
+                    packet.ray.org_x[lane] = ray.origin.x;
+                    packet.ray.org_y[lane] = ray.origin.y;
+                    packet.ray.org_z[lane] = ray.origin.z;
+                    packet.ray.dir_x[lane] = ray.direction.x;
+                    packet.ray.dir_y[lane] = ray.direction.y;
+                    packet.ray.dir_z[lane] = ray.direction.z;
+                    packet.ray.tnear[lane] = ray.tMin;
+                    packet.ray.tfar[lane] = ray.tMax;
+                    packet.ray.mask[lane] = 0xFFFFFFFFu;
+                    packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+                }
+                rtcIntersect8(valid, scene_, &context, &packet);
+                for (std::size_t lane = 0; lane < kWidth && p * kWidth + lane < rays.size();
+                     ++lane) {
+                    const std::size_t i = p * kWidth + lane;
+                    shading::Hit hit{rays[i].tMax, shading::kNoHit, shading::kNoHit,
+                                     glm::vec2(0.0f), 0u};
+                    if (packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) {
+                        hit.t = packet.ray.tfar[lane];
+                        hit.instance = packet.hit.geomID[lane];
+                        hit.primitive = packet.hit.primID[lane];
+                        hit.barycentrics = glm::vec2(packet.hit.u[lane], packet.hit.v[lane]);
+                    }
+                    hits[i] = hit;
+                }
+            }
+        });
 }
 
 } // namespace glint::accel

@@ -30,6 +30,10 @@ public:
     // Traces every ray, one rtcIntersect1 / rtcOccluded1 call each, on all cores.
     void intersectAll(std::span<const shading::Ray> rays, std::span<shading::Hit> hits) const;
     void occludedAll(std::span<const shading::Ray> rays, std::span<std::uint8_t> occluded) const;
+    // Traces every ray in packets of eight consecutive rays (rtcIntersect8, coherent context),
+    // on all cores: Embree's own limit for coherent rays such as a camera's.
+    void intersectAllInPackets(std::span<const shading::Ray> rays,
+                               std::span<shading::Hit> hits) const;
 
 private:
     static void filterHits(const RTCFilterFunctionNArguments* arguments);

@@ -155,6 +155,15 @@ void run(const TraceTestOptions& options) {
         accel::surfaceRays(triangles, options.rays - coherentCount, options.seed + 1);
     const SubsetResult coherent =
         compareClosest(tracer, embree, coherentRays, tolerance, options.repetitions);
+    // Embree's packet API on the camera rays, the fair CPU limit for coherent rays; its hits
+    // must be rtcIntersect1's.
+    std::vector<shading::Hit> single(coherentRays.size()), packets(coherentRays.size());
+    embree.intersectAll(coherentRays, single);
+    const double packetMs = medianWallMs(
+        options.repetitions, [&] { embree.intersectAllInPackets(coherentRays, packets); });
+    std::size_t packetsAgreeing = 0;
+    for (std::size_t i = 0; i < coherentRays.size(); ++i)
+        packetsAgreeing += accel::hitsAgree(packets[i], single[i], tolerance);
     const SubsetResult incoherent =
         compareClosest(tracer, embree, incoherentRays, tolerance, options.repetitions);
     // What binning would buy: the incoherent rays in coherenceSorted order (not in "all").
@@ -176,6 +185,15 @@ void run(const TraceTestOptions& options) {
     result["seed"] = options.seed;
     result["repetitions"] = options.repetitions;
     result["coherent"] = coherent.toJson();
+    {
+        json& c = result["coherent"];
+        const double packetRate = packetMs > 0 ? coherent.rays / (packetMs * 1e3) : 0.0;
+        c["embree_packet8_mrays_per_s"] = packetRate;
+        c["ratio_to_packet8"] =
+            packetRate > 0 ? c["gpu_mrays_per_s"].get<double>() / packetRate : 0.0;
+        c["packet8_agree_fraction"] =
+            coherent.rays ? double(packetsAgreeing) / double(coherent.rays) : 1.0;
+    }
     result["incoherent"] = incoherent.toJson();
     result["incoherent_binned"] = binned.toJson();
     result["any_hit"] = any.toJson();
@@ -203,6 +221,10 @@ void run(const TraceTestOptions& options) {
                   << buildMs << " ms\n";
         line("all", result);
         line("coherent", result["coherent"]);
+        std::cout << "coherent, Embree rtcIntersect8 (coherent flag): "
+                  << result["coherent"]["embree_packet8_mrays_per_s"] << " Mrays/s, GPU ratio "
+                  << result["coherent"]["ratio_to_packet8"] << ", agree with rtcIntersect1 "
+                  << result["coherent"]["packet8_agree_fraction"] << "\n";
         line("incoherent", result["incoherent"]);
         line("incoherent, binned", result["incoherent_binned"]);
         line("any-hit", result["any_hit"]);
@@ -214,6 +236,7 @@ void run(const TraceTestOptions& options) {
                       << refit["rebuild_ms"] << " ms (host)\n";
     }
     const double worst = std::min({result["agree_fraction"].get<double>(),
+                                   result["coherent"]["packet8_agree_fraction"].get<double>(),
                                    result["incoherent_binned"]["agree_fraction"].get<double>(),
                                    result["any_hit"]["agree_fraction"].get<double>()});
     if (worst < options.minAgreement)

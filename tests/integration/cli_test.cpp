@@ -267,6 +267,9 @@ TEST_P(TraceTest, AgreesWithEmbree) {
     EXPECT_GE(json["incoherent"]["agree_fraction"].get<double>(), 0.9999) << scene;
     EXPECT_GE(json["incoherent_binned"]["agree_fraction"].get<double>(), 0.9999) << scene;
     EXPECT_GE(json["any_hit"]["agree_fraction"].get<double>(), 0.9999) << scene;
+    // Embree's packets must find rtcIntersect1's hits, else their rate compares unlike work.
+    EXPECT_GE(json["coherent"]["packet8_agree_fraction"].get<double>(), 0.9999) << scene;
+    EXPECT_GT(json["coherent"]["embree_packet8_mrays_per_s"].get<double>(), 0.0) << scene;
     for (const char* key : {"gpu_mrays_per_s", "embree_mrays_per_s", "ratio"})
         EXPECT_GT(json[key].get<double>(), 0.0) << scene << " " << key;
     // The share of lanes stepping: positive wherever a ray enters the tree, at most all of them.
