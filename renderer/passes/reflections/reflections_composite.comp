@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Bilateral cleanup and composite. Only where the reflections' smoothed relative variance is
-// above the threshold, a bilateral blur (Gaussian in distance, stopped at normal and depth
+// Bilateral cleanup and composite. Only where the relative variance of the reflections'
+// accumulated mean is above the threshold, a bilateral blur (Gaussian in distance, stopped at normal and depth
 // edges) whose radius grows with the deviation, up to the maximum; elsewhere the value passes
 // through. The result is added to the frame's colour and kept as the reflection component.
 
@@ -27,7 +27,7 @@ void main() {
         return;
     vec3 value = imageLoad(accumulated, pixel).rgb;
     vec4 surface = imageLoad(normalDepth, pixel);
-    float relativeVariance = imageLoad(variance, pixel).x;
+    float relativeVariance = imageLoad(variance, pixel).y;
     if (surface.w > 0.0 && parameters.maxRadius > 0.0 && relativeVariance > parameters.threshold) {
         float radius = min(parameters.maxRadius, parameters.maxRadius * sqrt(relativeVariance));
         // At most 5 x 5 taps: reach 1 and 2 take every pixel, 3 and 4 spread five taps per

@@ -278,7 +278,8 @@ PassRegistration registration() {
                          "spatially reconstructed reflections, relative variance (.w)"),
                   target(kHitDistance, false, "mean reflected hit distance (.x)"),
                   target(kAccumulated, true, "temporally accumulated reflections, frames (.w)"),
-                  target(kVariance, true, "relative variance smoothed over time (.x)"),
+                  target(kVariance, true,
+                         "relative variance smoothed over time (.x), of the accumulated mean (.y)"),
                   target(kResult, false, "the reflection component added to the colour")},
              .reads = {required("gbuffer.visibility"), required(kNormalDepth),
                        required(kNormalDepth + kPreviousSuffix), required("gbuffer.motion"),
@@ -324,8 +325,8 @@ PassRegistration registration() {
               "bilateral cleanup where the variance is high"},
              {"reflections.bilateral.radius", SettingType::Float, 4.0, 1.0, 16.0,
               "largest cleanup radius, pixels"},
-             {"reflections.bilateral.threshold", SettingType::Float, 0.25, 0.0, 100.0,
-              "relative variance above which the cleanup runs"}}};
+             {"reflections.bilateral.threshold", SettingType::Float, 0.05, 0.0, 100.0,
+              "relative variance of the accumulated mean above which the cleanup runs"}}};
 }
 
 } // namespace glint::reflections

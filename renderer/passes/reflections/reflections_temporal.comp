@@ -7,7 +7,9 @@
 // reflection). The one closer to this frame's 3x3 neighbourhood is taken, clipped to that
 // neighbourhood's box (mean +- gamma deviations) against stale colour, and blended in with
 // weight max(alpha, 1 / frames accumulated). The reconstruction's variance is smoothed with
-// hysteresis 0.5 along the same reprojection.
+// hysteresis 0.5 along the same reprojection (.x), and divided by the frames accumulated for
+// the variance of the accumulated mean (.y), which the cleanup reads: a converged reflection
+// is not blurred for the noise of its single frames.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -116,13 +118,14 @@ void main() {
     }
     vec4 result = vec4(current.rgb, 1.0);
     float smoothedVariance = current.w;
+    float frames = 1.0;
     if (found) {
         vec3 clipped = clipToBox(previous.rgb, mean, parameters.gamma * deviation);
-        float frames = min(previous.w + 1.0, 1.0 / parameters.alpha);
+        frames = min(previous.w + 1.0, 1.0 / parameters.alpha);
         result = vec4(mix(clipped, current.rgb, max(parameters.alpha, 1.0 / frames)), frames);
         ivec2 tap = clamp(ivec2(previousPosition), ivec2(0), frameSize() - 1);
         smoothedVariance = mix(imageLoad(previousVariance, tap).x, current.w, 0.5);
     }
     imageStore(accumulated, pixel, result);
-    imageStore(variance, pixel, vec4(smoothedVariance, 0.0, 0.0, 0.0));
+    imageStore(variance, pixel, vec4(smoothedVariance, smoothedVariance / frames, 0.0, 0.0));
 }

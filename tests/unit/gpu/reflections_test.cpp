@@ -196,6 +196,32 @@ TEST_F(GpuTest, SeveralReflectionRaysPerPixelNeedHalfResolution) {
               renderHybrid(gpu(), scene, {17, 15}, {}, 2).counts.at("reflections").at("rays") * 3);
 }
 
+// The cleanup judges the accumulated mean's noise, not one frame's: it blurs the first frames
+// and leaves converged reflections alone. Share of pixels whose reflection it changes by more
+// than 1% of their value, after 2 frames and after 30 (measured: 0.41 and 0.14; judged by one
+// frame's variance it changed 0.26 and 0.30).
+TEST_F(GpuTest, TheCleanupStopsAsTheReflectionsConverge) {
+    const scene::Scene scene = scene::loadScene("shiny");
+    auto cleanedShare = [&](std::uint32_t frames) {
+        const image::Image on = reflectionsOf(renderHybrid(gpu(), scene, {64, 36}, {}, frames));
+        const image::Image off = reflectionsOf(
+            renderHybrid(gpu(), scene, {64, 36}, {"reflections.bilateral=0"}, frames));
+        std::size_t changed = 0;
+        for (std::size_t i = 0; i < on.pixels.size(); i += 3) {
+            const float a = on.pixels[i] + on.pixels[i + 1] + on.pixels[i + 2];
+            const float b = off.pixels[i] + off.pixels[i + 1] + off.pixels[i + 2];
+            changed += std::abs(a - b) > 0.01f * std::max(b, 1e-3f);
+        }
+        return double(changed) / double(on.pixelCount());
+    };
+    const double early = cleanedShare(2);
+    const double converged = cleanedShare(30);
+    std::printf("pixels the cleanup changes: %.3f after 2 frames, %.3f after 30\n", early,
+                converged);
+    EXPECT_GT(early, 0.1);
+    EXPECT_LT(converged, 0.5 * early);
+}
+
 TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
     const scene::Scene scene = scene::loadScene("shiny");
     const HybridRender on = renderHybrid(gpu(), scene, {64, 36}, {}, 4);
