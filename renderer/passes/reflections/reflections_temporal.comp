@@ -4,7 +4,7 @@
 // result: by the surface (its motion vector; depth and normal must match) and by the reflected
 // hit (the point seen in the reflection lies `hit distance` beyond the surface along the view
 // ray, and moves with parallax of its own: on a mirror the surface's motion vector smears the
-// reflection). The one closer to this frame's 3x3 neighbourhood is taken, clipped to that
+// reflection). The one closer to this frame's 5x5 neighbourhood is taken, clipped to that
 // neighbourhood's box (mean +- gamma deviations) against stale colour, and blended in with
 // weight max(alpha, 1 / frames accumulated). The reconstruction's variance is smoothed with
 // hysteresis 0.5 along the same reprojection (.x), and divided by the frames accumulated for
@@ -71,18 +71,23 @@ void main() {
         imageStore(variance, pixel, vec4(0.0));
         return;
     }
+    // The box spans 5x5 pixels: at half resolution each pixel's value comes from the rays of the
+    // few quads around it, and a bright detail that none of a 3x3 box's rays met this frame
+    // (a mirror's sharp reflection, seen by one ray in four frames) clipped the history dark.
     vec3 m1 = vec3(0.0);
     vec3 m2 = vec3(0.0);
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
+    const int reach = 2;
+    for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
             vec3 c =
                 imageLoad(reconstructed, clamp(pixel + ivec2(dx, dy), ivec2(0), frameSize() - 1))
                     .rgb;
             m1 += c;
             m2 += c * c;
         }
-    vec3 mean = m1 / 9.0;
-    vec3 deviation = sqrt(max(m2 / 9.0 - mean * mean, vec3(0.0)));
+    const float taps = float((2 * reach + 1) * (2 * reach + 1));
+    vec3 mean = m1 / taps;
+    vec3 deviation = sqrt(max(m2 / taps - mean * mean, vec3(0.0)));
 
     vec4 m = imageLoad(motion, pixel);
     vec2 surfacePosition = vec2(pixel) + vec2(0.5) + m.xy;

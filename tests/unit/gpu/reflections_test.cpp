@@ -5,7 +5,11 @@
 #include "hybrid_render.hpp"
 #include "image/components.hpp"
 #include "passes/reflections/reconstruction_pattern.glsl"
+#include "pipeline/frame_loop.hpp"
+#include "scene/assembly.hpp"
+#include "scene/builtin_scenes.hpp"
 #include "scene/loader.hpp"
+#include "scene/materials.hpp"
 #include "scene/shapes.hpp"
 #include "shading/material.glsl"
 #include "shading/material_from_scene.hpp"
@@ -220,6 +224,37 @@ TEST_F(GpuTest, TheCleanupStopsAsTheReflectionsConverge) {
                 converged);
     EXPECT_GT(early, 0.1);
     EXPECT_LT(converged, 0.5 * early);
+}
+
+// The Cornell box with a mirror for its back wall: half-resolution rays reach a pixel's own
+// reflection once every four frames, and the temporal clip must not take the sharp detail
+// (chiefly the ceiling light, a few pixels of radiance 17) for stale history in the frames
+// none of its neighbourhood's rays meet it. Mean of the reflection component over frames
+// 9 to 16 against the reference's, cleanup off: measured 0.93 with the 5x5 clip box, 0.85
+// with a 3x3 box, 0.98 unclipped.
+TEST_F(GpuTest, AHalfResolutionMirrorKeepsItsSharpReflections) {
+    scene::Scene scene = scene::makeCornell();
+    const std::uint32_t mirror =
+        scene::addMaterial(scene, scene::metalMaterial("mirror", glm::vec3(0.9f), 0.0f));
+    for (scene::Mesh& mesh : scene.meshes)
+        if (mesh.name == "back wall")
+            mesh.material = mirror;
+    const vk::Extent2D extent{192, 144};
+    const double expected = channelMean(
+        image::componentImage(referenceRender(scene, extent, 256), "reflections", "reference"), 0);
+    Settings settings = defaultSettings();
+    settings.assign("taa=0");
+    settings.assign("reflections.bilateral=0");
+    FrameLoop loop(gpu(), extent, settings, RenderMode::Hybrid, &scene);
+    loop.run({.frames = 8});
+    double sum = 0.0;
+    for (int frame = 0; frame < 8; ++frame) {
+        loop.run({.frames = 1});
+        sum += channelMean(image::componentImage(loop.readHdrImage(), "reflections", "hybrid"), 0);
+    }
+    std::printf("reflection mean %.4f, reference %.4f\n", sum / 8.0, expected);
+    EXPECT_GT(sum / 8.0, 0.9 * expected);
+    EXPECT_LT(sum / 8.0, 1.05 * expected);
 }
 
 TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
