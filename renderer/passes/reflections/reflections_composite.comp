@@ -1,9 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Bilateral cleanup and composite. Only where the relative variance of the reflections'
-// accumulated mean is above the threshold, a bilateral blur (Gaussian in distance, stopped at normal and depth
-// edges) whose radius grows with the deviation, up to the maximum; elsewhere the value passes
-// through. The result is added to the frame's colour and kept as the reflection component.
+// accumulated mean is above the threshold, a bilateral blur (Gaussian in distance, stopped at
+// normal and depth edges) whose radius grows with the deviation, up to the maximum and to the
+// lobe's footprint (the resolve's, in hitDistance .y: a mirror is not blurred); elsewhere the
+// value passes through. The result is added to the frame's colour and kept as the reflection
+// component.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -15,6 +17,7 @@ layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D varia
 layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D normalDepth;
 layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform image2D hdrColor;
 layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform writeonly image2D result;
+layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform readonly image2D hitDistance;
 
 layout(push_constant) uniform Parameters {
     float maxRadius; // pixels; 0: no cleanup
@@ -28,8 +31,11 @@ void main() {
     vec3 value = imageLoad(accumulated, pixel).rgb;
     vec4 surface = imageLoad(normalDepth, pixel);
     float relativeVariance = imageLoad(variance, pixel).y;
-    if (surface.w > 0.0 && parameters.maxRadius > 0.0 && relativeVariance > parameters.threshold) {
-        float radius = min(parameters.maxRadius, parameters.maxRadius * sqrt(relativeVariance));
+    // No wider than the lobe's footprint: what the reference shows sharp stays sharp.
+    float footprint = imageLoad(hitDistance, pixel).y;
+    if (surface.w > 0.0 && parameters.maxRadius > 0.0 && relativeVariance > parameters.threshold &&
+        footprint >= 1.0) {
+        float radius = min(parameters.maxRadius * min(sqrt(relativeVariance), 1.0), footprint);
         // At most 5 x 5 taps: reach 1 and 2 take every pixel, 3 and 4 spread five taps per
         // axis over it.
         int reach = int(ceil(radius));

@@ -165,7 +165,7 @@ public:
                           kVariance},
                          {.pushConstantBytes = sizeof(TemporalParameters)})
         , composite_(gpu, passes_reflections_reflections_composite_comp,
-                     {kAccumulated, kVariance, kNormalDepth, kColorTarget, kResult},
+                     {kAccumulated, kVariance, kNormalDepth, kColorTarget, kResult, kHitDistance},
                      {.pushConstantBytes = sizeof(CompositeParameters)}) {}
 
     void record(PassContext& context) override {
@@ -276,7 +276,8 @@ PassRegistration registration() {
                   target(kRawRay, false, "reflection rays: direction x hit distance, 1 / pdf"),
                   target(kReconstructed, false,
                          "spatially reconstructed reflections, relative variance (.w)"),
-                  target(kHitDistance, false, "mean reflected hit distance (.x)"),
+                  target(kHitDistance, false,
+                         "mean reflected hit distance (.x), lobe footprint in pixels (.y)"),
                   target(kAccumulated, true, "temporally accumulated reflections, frames (.w)"),
                   target(kVariance, true,
                          "relative variance smoothed over time (.x), of the accumulated mean (.y)"),

@@ -11,7 +11,8 @@
 // environment in the mirror direction fills the gap. Then one light sample through the
 // specular lobe (specularLightSample), its visibility from the shadow and AO signals.
 // Output: reconstructed (reflected radiance, relative variance of the hits' luminance),
-// hitDistance (.x: weighted mean, for parallax reprojection).
+// hitDistance (.x: weighted mean, for parallax reprojection; .y: the lobe's footprint in
+// pixels, which bounds the cleanup's blur).
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -139,8 +140,8 @@ void main() {
     vec4 ownRay = imageLoad(rawRay, own);
     float pixelWorld = 2.0 * depth * length(vec3(frame.camera.up)) / float(frameSize().y);
     float spread = length(ownRay.xyz) * sqrt(ownRay.w / kPi);
-    float radius =
-        ownRay.w > 0.0 ? clamp(spread / pixelWorld, 1.0, parameters.disk.x) : parameters.disk.x;
+    float footprint = ownRay.w > 0.0 ? spread / pixelWorld : parameters.disk.x;
+    float radius = clamp(footprint, 1.0, parameters.disk.x);
 
     SpecularLobes lobes = specularLobes(s.material, woLocal);
     vec3 sum = vec3(0.0);
@@ -176,7 +177,7 @@ void main() {
         float meanLuminance = luminance(reflected);
         variance = max(luminanceSquares / weightSum - meanLuminance * meanLuminance, 0.0) /
                    (meanLuminance * meanLuminance + 1e-4);
-        imageStore(hitDistance, pixel, vec4(distanceSum / weightSum, 0.0, 0.0, 0.0));
+        imageStore(hitDistance, pixel, vec4(distanceSum / weightSum, footprint, 0.0, 0.0));
     } else if (ownRay.w > 0.0 && abs(imageLoad(rawColor, own).w - depth) <= 0.05 * depth) {
         // A lobe too narrow to weigh neighbours' directions by (a mirror): the quad's own hit.
         reflected = imageLoad(rawColor, own).rgb;

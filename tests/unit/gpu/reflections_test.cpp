@@ -200,30 +200,59 @@ TEST_F(GpuTest, SeveralReflectionRaysPerPixelNeedHalfResolution) {
               renderHybrid(gpu(), scene, {17, 15}, {}, 2).counts.at("reflections").at("rays") * 3);
 }
 
+namespace {
+
+// The Cornell box with a mirror for its back wall.
+scene::Scene cornellWithAMirror() {
+    scene::Scene scene = scene::makeCornell();
+    const std::uint32_t mirror =
+        scene::addMaterial(scene, scene::metalMaterial("mirror", glm::vec3(0.9f), 0.0f));
+    for (scene::Mesh& mesh : scene.meshes)
+        if (mesh.name == "back wall")
+            mesh.material = mirror;
+    return scene;
+}
+
+// Share of pixels whose reflection the cleanup changes by more than 1% of their value.
+double cleanedShare(gpu::Context& gpu, const scene::Scene& scene, vk::Extent2D extent,
+                    std::uint32_t frames) {
+    const image::Image on = reflectionsOf(renderHybrid(gpu, scene, extent, {"taa=0"}, frames));
+    const image::Image off = reflectionsOf(
+        renderHybrid(gpu, scene, extent, {"taa=0", "reflections.bilateral=0"}, frames));
+    std::size_t changed = 0, reflecting = 0;
+    for (std::size_t i = 0; i < on.pixels.size(); i += 3) {
+        const float a = on.pixels[i] + on.pixels[i + 1] + on.pixels[i + 2];
+        const float b = off.pixels[i] + off.pixels[i + 1] + off.pixels[i + 2];
+        if (std::max(a, b) <= 1e-3f)
+            continue;
+        ++reflecting;
+        changed += std::abs(a - b) > 0.01f * b;
+    }
+    return double(changed) / double(std::max<std::size_t>(reflecting, 1));
+}
+
+} // namespace
+
 // The cleanup judges the accumulated mean's noise, not one frame's: it blurs the first frames
-// and leaves converged reflections alone. Share of pixels whose reflection it changes by more
-// than 1% of their value, after 2 frames and after 30 (measured: 0.41 and 0.14; judged by one
-// frame's variance it changed 0.26 and 0.30).
+// and leaves converged reflections alone. Measured: 0.36 of the reflecting pixels after 2
+// frames, 0.11 after 30; judged by one frame's variance it changed 0.22 and 0.26.
 TEST_F(GpuTest, TheCleanupStopsAsTheReflectionsConverge) {
     const scene::Scene scene = scene::loadScene("shiny");
-    auto cleanedShare = [&](std::uint32_t frames) {
-        const image::Image on = reflectionsOf(renderHybrid(gpu(), scene, {64, 36}, {}, frames));
-        const image::Image off = reflectionsOf(
-            renderHybrid(gpu(), scene, {64, 36}, {"reflections.bilateral=0"}, frames));
-        std::size_t changed = 0;
-        for (std::size_t i = 0; i < on.pixels.size(); i += 3) {
-            const float a = on.pixels[i] + on.pixels[i + 1] + on.pixels[i + 2];
-            const float b = off.pixels[i] + off.pixels[i + 1] + off.pixels[i + 2];
-            changed += std::abs(a - b) > 0.01f * std::max(b, 1e-3f);
-        }
-        return double(changed) / double(on.pixelCount());
-    };
-    const double early = cleanedShare(2);
-    const double converged = cleanedShare(30);
+    const double early = cleanedShare(gpu(), scene, {64, 36}, 2);
+    const double converged = cleanedShare(gpu(), scene, {64, 36}, 30);
     std::printf("pixels the cleanup changes: %.3f after 2 frames, %.3f after 30\n", early,
                 converged);
     EXPECT_GT(early, 0.1);
     EXPECT_LT(converged, 0.5 * early);
+}
+
+// A mirror's reflection is as sharp in the reference as its rays are: the cleanup's blur stops
+// at the lobe's footprint, and only pixels whose quad has no ray of its own (at edges) are
+// blurred. Measured: 0.09 of the mirror's pixels changed, 0.18 without the bound.
+TEST_F(GpuTest, TheCleanupLeavesAMirrorSharp) {
+    const double share = cleanedShare(gpu(), cornellWithAMirror(), {96, 72}, 12);
+    std::printf("pixels the cleanup changes: %.3f\n", share);
+    EXPECT_LT(share, 0.13);
 }
 
 // The Cornell box with a mirror for its back wall: half-resolution rays reach a pixel's own
@@ -233,12 +262,7 @@ TEST_F(GpuTest, TheCleanupStopsAsTheReflectionsConverge) {
 // 9 to 16 against the reference's, cleanup off: measured 0.93 with the 5x5 clip box, 0.85
 // with a 3x3 box, 0.98 unclipped.
 TEST_F(GpuTest, AHalfResolutionMirrorKeepsItsSharpReflections) {
-    scene::Scene scene = scene::makeCornell();
-    const std::uint32_t mirror =
-        scene::addMaterial(scene, scene::metalMaterial("mirror", glm::vec3(0.9f), 0.0f));
-    for (scene::Mesh& mesh : scene.meshes)
-        if (mesh.name == "back wall")
-            mesh.material = mirror;
+    const scene::Scene scene = cornellWithAMirror();
     const vk::Extent2D extent{192, 144};
     const double expected = channelMean(
         image::componentImage(referenceRender(scene, extent, 256), "reflections", "reference"), 0);
