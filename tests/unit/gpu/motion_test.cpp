@@ -216,6 +216,17 @@ TEST_F(GpuTest, AnAnimatedRerenderIsBitIdentical) {
 
 namespace {
 
+// The Cornell box whose tall block jumps at 0.5 s (after frame 15) from the red side towards
+// the green side.
+scene::Scene cornellWithAJumpingBlock() {
+    scene::Scene scene = scene::makeCornell();
+    for (scene::Instance& instance : scene.instances)
+        if (scene.meshes[instance.mesh].name == "tall block")
+            instance.motion.keys = {{0.5f, {}},
+                                    {0.5f, scene::Trs{.translation = {-0.2f, 0.0f, 0.09f}}}};
+    return scene;
+}
+
 // The component's error against the reference's, over 8x8-pixel blocks (whose means average
 // away the reference's noise): sum |block mean - reference block mean| / sum reference means.
 double blockError(const image::Image& test, const image::Image& reference, const char* component) {
@@ -242,11 +253,7 @@ TEST_F(GpuTest, GiCatchesUpWithAMovedBlockWithinTenFrames) {
     // At 0.5 s (after frame 15) the Cornell box's tall block jumps from the red side to the
     // green side. Lag: frames after the jump until the GI component's block error against the
     // reference of the new pose is at most 10% (it is 7% before the jump).
-    scene::Scene scene = scene::makeCornell();
-    for (scene::Instance& instance : scene.instances)
-        if (scene.meshes[instance.mesh].name == "tall block")
-            instance.motion.keys = {{0.5f, {}},
-                                    {0.5f, scene::Trs{.translation = {-0.2f, 0.0f, 0.09f}}}};
+    const scene::Scene scene = cornellWithAJumpingBlock();
     const vk::Extent2D extent{64, 48};
     const image::Image before = referenceRender(scene::posedAt(scene, 0.0f), extent, 512);
     const image::Image after = referenceRender(scene::posedAt(scene, 1.0f), extent, 512);
@@ -279,11 +286,7 @@ TEST_F(GpuTest, AMovedBlocksShadowFollowsWithinTwoFrames) {
     // is within 0.02 (4x4-block error) of the pipeline's own settled visibility of the new pose;
     // the settled images differ by 0.003 from frame to frame. Without the history's clip to
     // this frame's rays the old shadow fades over about ten frames.
-    scene::Scene scene = scene::makeCornell();
-    for (scene::Instance& instance : scene.instances)
-        if (scene.meshes[instance.mesh].name == "tall block")
-            instance.motion.keys = {{0.5f, {}},
-                                    {0.5f, scene::Trs{.translation = {-0.2f, 0.0f, 0.09f}}}};
+    const scene::Scene scene = cornellWithAJumpingBlock();
     const vk::Extent2D extent{64, 48};
     const std::string visibility = "shadows.visibility";
     auto lightError = [](const image::Image& test, const image::Image& settled) {
