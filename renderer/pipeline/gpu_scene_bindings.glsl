@@ -49,6 +49,11 @@ Material sceneMaterial(uint i) {
     return m;
 }
 
+// Material i's info.y alone: the GGX alpha of its widest specular lobe.
+float sceneMaterialWidestAlpha(uint i) {
+    return texelFetch(sceneMaterials, int(i * kMaterialTexels) + 4 * int(kMaxLayers) + 1).y;
+}
+
 MaterialTextures sceneMaterialTexturesAt(uint i) {
     int at = int(i * kMaterialTexturesTexels);
     return MaterialTextures(ivec4(texelFetch(sceneMaterialTextures, at)),

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace glint::shading {
@@ -65,6 +66,20 @@ void checkStack(const scene::Material& material) {
     }
 }
 
+// The GGX alpha of the material's widest specular lobe, before textures (which only scale
+// roughness down); kNoSpecularLobe where no layer reflects specularly.
+float widestSpecularAlpha(const Material& packed) {
+    float widest = -1.0f;
+    for (std::uint32_t i = 0; i < layerCount(packed); ++i) {
+        const MaterialLayer& layer = packed.layers[i];
+        // A diffuse layer reflects specularly only where part of it is metal.
+        if (layerKind(layer) == kLayerDiffuse && layer.base.x <= 0.0f)
+            continue;
+        widest = std::max(widest, layerAlpha(layer));
+    }
+    return widest < 0.0f ? kNoSpecularLobe : widest;
+}
+
 } // namespace
 
 Material toShadingMaterial(const scene::Material& material) {
@@ -73,7 +88,7 @@ Material toShadingMaterial(const scene::Material& material) {
     for (std::size_t i = 0; i < material.layers.size(); ++i)
         packed.layers[i] = toShadingLayer(material.layers[i]);
     packed.emission = glm::vec4(material.emission, 0.0f);
-    packed.info = glm::vec4(float(material.layers.size()), 0.0f, 0.0f, 0.0f);
+    packed.info = glm::vec4(float(material.layers.size()), widestSpecularAlpha(packed), 0.0f, 0.0f);
     return packed;
 }
 

@@ -27,9 +27,11 @@ struct MaterialLayer { // std430: 4 x vec4 = 64 bytes
 struct Material {       // std430: kMaxLayers * 64 + 32 bytes
     MaterialLayer layers[kMaxLayers];
     vec4 emission;      // rgb emitted radiance
-    vec4 info;          // x: layer count (float), yzw unused
+    vec4 info;          // x: layer count (float), y: GGX alpha of the widest specular lobe
+                        // before textures (kNoSpecularLobe: none), zw unused
 };
 const uint kMaterialTexels = 4u * kMaxLayers + 2u; // vec4s per Material
+const float kNoSpecularLobe = 2.0f;                 // above every alpha
 
 // A layer at a run-time index, read and written with constant indices only: an array indexed
 // at run time stays in memory, and a CPU Vulkan driver (lavapipe) then reads each of its words

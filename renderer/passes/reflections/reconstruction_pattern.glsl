@@ -26,6 +26,13 @@ GLINT_FN ivec2 tracedPixel(IN(ivec2) rayPixel, uint frame, int stride) {
     return rayPixel * 2 + corner;
 }
 
+// The pixel of a half-resolution quad whose turn comes `turn` (1 to 3) frames after `frame`:
+// a sharp reflector's other three pixels trace their own rays in layers 1 to 3
+// (reflections.sharp; with one ray per ray pixel those layers are free).
+GLINT_FN ivec2 sharpRayPixel(IN(ivec2) rayPixel, uint frame, uint turn) {
+    return tracedPixel(rayPixel, frame + turn, 2);
+}
+
 // The sample set of `pixel`, from its place in its quad and the quad's noise value in [0, 1).
 GLINT_FN uint reconstructionSet(IN(ivec2) pixel, float quadNoise) {
     uint place = uint(pixel.x & 1) + 2u * uint(pixel.y & 1);

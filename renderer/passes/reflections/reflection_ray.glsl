@@ -21,11 +21,17 @@ struct ReflectionRay {
     float pdf;
 };
 
-// Ray `layer` of `rpp` of a ray pixel this frame. False where it has none: outside the frame,
-// the sky, or a sample below the surface. `depth` is set whenever the pixel is inside the frame.
-bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sampleBias,
-                     out ReflectionRay r) {
-    r.pixel = tracedPixel(rayPixel, frame.frame.x, stride);
+// Whether the material's specular lobes are all at most `maxAlpha` wide (GGX alpha, before
+// textures, which only scale roughness down): a sharp reflector, whose pixels at half
+// resolution trace their own ray every frame (reflections.sharp).
+bool sharpReflector(uvec4 visibility, float maxAlpha) {
+    uint material = uint(sceneTriangle(visibility.x - 1u).info.x + 0.5);
+    return sceneMaterialWidestAlpha(material) <= maxAlpha;
+}
+
+// The ray of full-resolution pixel `pixel`, sample `sampleIndex` of its sequence.
+bool reflectionRayAt(ivec2 pixel, uint sampleIndex, float sampleBias, out ReflectionRay r) {
+    r.pixel = pixel;
     r.depth = 0.0;
     if (outsideFrame(r.pixel))
         return false;
@@ -36,7 +42,7 @@ bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sam
     r.surface = gbufferSurface(visibility, r.pixel);
     vec3 woLocal = surfaceToLocal(r.surface, -gbufferViewDirection(r.pixel));
     r.pixelIndex = reflectionPixelIndex(r.pixel);
-    r.sampleIndex = reflectionSampleIndex(layer, rpp, stride);
+    r.sampleIndex = sampleIndex;
     vec3 u = reflectionSample(r.pixelIndex, r.sampleIndex, frame.frame.y);
     // Truncating the lobe's tail: the visible normal's radius stays below sqrt(1 - bias).
     u.y *= 1.0 - sampleBias;
@@ -50,6 +56,28 @@ bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sam
     r.ray.tMax = kDistantLight;
     r.pdf = b.pdf;
     return true;
+}
+
+// Ray `layer` of `rpp` of a ray pixel this frame. False where it has none: outside the frame,
+// the sky, or a sample below the surface. `depth` is set whenever the pixel is inside the frame.
+bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sampleBias,
+                     out ReflectionRay r) {
+    return reflectionRayAt(tracedPixel(rayPixel, frame.frame.x, stride),
+                           reflectionSampleIndex(layer, rpp, stride), sampleBias, r);
+}
+
+// Its ray, where its surface is a sharp reflector; the pixel traces every frame, so its count
+// of rays is the frame index.
+bool sharpReflectionRayOf(ivec2 rayPixel, uint turn, float sampleBias, float maxAlpha,
+                          out ReflectionRay r) {
+    ivec2 pixel = sharpRayPixel(rayPixel, frame.frame.x, turn);
+    r.depth = 0.0;
+    if (outsideFrame(pixel))
+        return false;
+    uvec4 visibility = imageLoad(visibilityTarget, pixel);
+    if (gbufferIsSky(visibility) || !sharpReflector(visibility, maxAlpha))
+        return false; // depth 0: nothing of the layer will be read
+    return reflectionRayAt(pixel, frame.frame.x, sampleBias, r);
 }
 
 #endif

@@ -1,7 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Reflection ray generation and screen-space reflection. Each of a ray pixel's rays
-// (reflection_ray.glsl) is first marched through the depth pyramid (screen_space_march.glsl).
+// (reflection_ray.glsl; with reflections.sharp, also the rays of a sharp reflector's other
+// three quad pixels, in layers 1 to 3) is first marched through the depth pyramid (screen_space_march.glsl).
 // A screen-space hit stands in for a traced one where its light is known and seen alike from
 // every direction: the frame's colour at the hit (direct light, GI, emission-free, opaque)
 // plus last frame's reflections there, reprojected, as long as those carry at most
@@ -30,9 +31,10 @@ layout(binding = GLINT_PASS_BINDING + 7, r32f) uniform readonly image2D depthPyr
 #include "passes/reflections/screen_space_march.glsl"
 
 layout(push_constant) uniform Parameters {
-    vec4 sampling; // x: sample bias, y: thickness, z: max specular share
+    vec4 sampling; // x: sample bias, y: thickness, z: max specular share, w: sharp lobes' alpha
     ivec4 rays;    // x: stride, yz: ray image size, w: march steps (0: no screen-space march)
-    uvec4 layers;  // x: rays per ray pixel, y: last frame's reflections valid
+    uvec4 layers;  // x: rays per ray pixel, y: last frame's reflections valid, z: layers
+                   // (x, or 4 with sharp reflectors' own rays in layers 1 to 3)
 } parameters;
 
 // The light leaving the surface at `pixel` towards the reflecting point, if screen space knows
@@ -67,11 +69,16 @@ void main() {
     ivec2 rayPixel = ivec2(invocation.x, invocation.y % raySize.y);
     ivec2 stored = rayPixel + rayLayerOffset(layer, raySize);
     // On a frame of odd size the last column (row) of ray pixels has no room for layers 1 to 3.
-    bool inside = invocation.x < raySize.x && layer < parameters.layers.x &&
+    bool inside = invocation.x < raySize.x && layer < parameters.layers.z &&
                   all(lessThan(stored, imageSize(rawRay)));
     ReflectionRay r;
-    bool hasRay = inside && reflectionRayOf(rayPixel, layer, parameters.layers.x,
-                                            parameters.rays.x, parameters.sampling.x, r);
+    bool hasRay = false;
+    if (inside)
+        hasRay = layer < parameters.layers.x
+                     ? reflectionRayOf(rayPixel, layer, parameters.layers.x, parameters.rays.x,
+                                       parameters.sampling.x, r)
+                     : sharpReflectionRayOf(rayPixel, layer, parameters.sampling.x,
+                                            parameters.sampling.w, r);
     bool resolved = false;
     if (hasRay && parameters.rays.w > 0) {
         ivec2 hit;
@@ -88,8 +95,9 @@ void main() {
     // Every invocation appends (a subgroup operation), listed or not.
     appendPixel(hasRay && !resolved, stored);
     // A listed ray leaves its origin and direction for the trace stage, which replaces them
-    // with what it finds.
-    if (inside && !resolved) {
+    // with what it finds. A sharp layer is read only for a sharp reflector's pixel, which
+    // always writes it (its depth is set).
+    if (inside && !resolved && (layer < parameters.layers.x || r.depth > 0.0)) {
         imageStore(rawColor, stored, vec4(hasRay ? r.ray.origin : vec3(0.0), r.depth));
         imageStore(rawRay, stored, hasRay ? vec4(r.ray.direction, r.pdf) : vec4(0.0));
     }

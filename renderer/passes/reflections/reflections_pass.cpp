@@ -10,6 +10,7 @@
 #include "passes/reflections/reflections_trace.comp.h"
 #include "pipeline/compute_stage.hpp"
 #include "shading/blue_noise/blue_noise_file.hpp"
+#include "shading/material.glsl"
 #include "shading/specular_albedo_table.hpp"
 
 namespace glint::reflections {
@@ -118,6 +119,8 @@ public:
         : targets_(&resources.targets)
         , stride_(settings.getBool("reflections.half_res") ? 2 : 1)
         , rpp_(raysPerPixel(settings, stride_))
+        , sharpLayers_(stride_ == 2 && rpp_ == 1 && settings.getBool("reflections.sharp"))
+        , sharpAlpha_(shading::ggxAlpha(settings.getFloat("reflections.sharp.roughness")))
         , ssrSteps_(settings.getBool("reflections.ssr") ? settings.getInt("reflections.ssr.steps")
                                                         : 0)
         , ssrThickness_(settings.getFloat("reflections.ssr.thickness"))
@@ -183,12 +186,13 @@ public:
             auto scope = context.subScope("generate");
             const bool history = context.historyValid(kAccumulated);
             untraced_.reset(context.cmd);
+            const std::uint32_t layers = sharpLayers_ ? 4u : rpp_;
             generate_.dispatch(
                 context,
-                RayParameters{glm::vec4(sampleBias_, ssrThickness_, ssrMaxSpecular_, 0.0f),
+                RayParameters{glm::vec4(sampleBias_, ssrThickness_, ssrMaxSpecular_, sharpAlpha_),
                               glm::ivec4(stride_, rays.width, rays.height, ssrSteps_),
-                              glm::uvec4(rpp_, history ? 1u : 0u, 0u, 0u)},
-                {rays.width, rays.height * rpp_}, {pyramid_.get()}, {untraced_.buffer()});
+                              glm::uvec4(rpp_, history ? 1u : 0u, layers, 0u)},
+                {rays.width, rays.height * layers}, {pyramid_.get()}, {untraced_.buffer()});
             untraced_.finish(context.cmd);
         }
         {
@@ -202,12 +206,13 @@ public:
         }
         {
             auto scope = context.subScope("spatial");
-            resolve_.dispatch(context,
-                              ResolveParameters{glm::vec4(radius_, 0.0f, 0.0f, 0.0f),
-                                                glm::uvec4(spatialSamples_, std::uint32_t(stride_),
-                                                           gapFill_ ? 1u : 0u, 0u),
-                                                glm::uvec4(rpp_, 0u, 0u, 0u)},
-                              extent, {blueNoise_.get(), splitSumTable_.get()});
+            resolve_.dispatch(
+                context,
+                ResolveParameters{glm::vec4(radius_, sharpAlpha_, 0.0f, 0.0f),
+                                  glm::uvec4(spatialSamples_, std::uint32_t(stride_),
+                                             gapFill_ ? 1u : 0u, sharpLayers_ ? 1u : 0u),
+                                  glm::uvec4(rpp_, 0u, 0u, 0u)},
+                extent, {blueNoise_.get(), splitSumTable_.get()});
         }
         {
             // Off: history is never valid, so the stage passes the reconstruction through.
@@ -231,6 +236,9 @@ private:
     const FrameTargets* targets_;
     std::uint32_t stride_;
     std::uint32_t rpp_;
+    // Sharp reflectors' other quad pixels trace their own rays in the free layers 1 to 3.
+    bool sharpLayers_;
+    float sharpAlpha_;
     int ssrSteps_; // 0: no screen-space march
     float ssrThickness_;
     float ssrMaxSpecular_;
@@ -292,6 +300,12 @@ PassRegistration registration() {
               "one ray per 2x2 quad, each pixel in turn (off: one ray per pixel)"},
              {"reflections.rpp", SettingType::Int, 1.0, 1.0, 4.0,
               "reflection rays per ray pixel and frame (more than 1 only at half resolution)"},
+             {"reflections.sharp", SettingType::Bool, 0.0, 0.0, 1.0,
+              "at half resolution with one ray per ray pixel, pixels whose lobes are all sharp "
+              "trace their own ray every frame (no neighbour's direction is close enough to "
+              "reuse): mirrors keep their detail, at the cost of their rays"},
+             {"reflections.sharp.roughness", SettingType::Float, 0.1, 0.0, 1.0,
+              "largest perceptual roughness of a sharp lobe (before textures)"},
              {"reflections.ssr", SettingType::Bool, 1.0, 0.0, 1.0,
               "screen-space reflection first (depth-pyramid march); rays it cannot resolve are "
               "traced"},

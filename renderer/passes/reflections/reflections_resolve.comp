@@ -26,6 +26,7 @@ layout(binding = GLINT_PASS_BINDING + 0, rgba32ui) uniform readonly uimage2D vis
 layout(binding = GLINT_PASS_BINDING + 1, rgba32f) uniform readonly image2D normalDepth;
 layout(binding = GLINT_PASS_BINDING + 2, rgba32f) uniform readonly image2D rawColor;
 layout(binding = GLINT_PASS_BINDING + 3, rgba32f) uniform readonly image2D rawRay;
+#include "passes/reflections/reflection_ray.glsl"
 // Optional: white 1x1 images when the shadows or AO pass is off (read clamped).
 layout(binding = GLINT_PASS_BINDING + 4, rgba32f) uniform readonly image2D shadows;
 layout(binding = GLINT_PASS_BINDING + 5, rgba32f) uniform readonly image2D occlusion;
@@ -40,9 +41,9 @@ layout(binding = GLINT_PASS_BINDING + 9, rgba32f) uniform readonly image2D split
 #include "shading/specular_albedo.glsl"
 
 layout(push_constant) uniform Parameters {
-    vec4 disk;    // x: radius in pixels
+    vec4 disk;    // x: radius in pixels, y: sharp lobes' alpha
     uvec4 counts; // x: samples (0: only the hit of the pixel's own quad), y: ray stride (2: half
-                  // resolution), z: gap fill on
+                  // resolution), z: gap fill on, w: sharp reflectors trace their own rays
     uvec4 layers; // x: rays per ray pixel (stored as in reflection_ray.glsl)
 } parameters;
 
@@ -104,6 +105,37 @@ bool gatherHit(ivec2 tap, uint layer, ivec2 raySize, Surface s, SpecularLobes lo
     return weight > 0.0;
 }
 
+// The ray this frame traced from `pixel` itself, when its quad's layers hold it: layer 0 for
+// the quad's traced pixel, layer `turn` for the pixel whose turn comes that many frames later.
+bool ownSharpRay(ivec2 pixel, ivec2 quad, ivec2 raySize, float depth, out vec4 ray,
+                 out vec4 colour) {
+    ray = vec4(0.0);
+    colour = vec4(0.0);
+    for (uint turn = 0u; turn < 4u; ++turn) {
+        if (sharpRayPixel(quad, frame.frame.x, turn) != pixel)
+            continue;
+        ivec2 stored = quad + rayLayerOffset(turn, raySize);
+        if (any(greaterThanEqual(stored, imageSize(rawRay))))
+            return false;
+        ray = imageLoad(rawRay, stored);
+        colour = imageLoad(rawColor, stored);
+        return ray.w > 0.0 && abs(colour.w - depth) <= 0.05 * depth;
+    }
+    return false;
+}
+
+// Adds one light sample through the specular lobe (its visibility from the shadow and AO
+// signals) to the reflected light and stores the reconstruction.
+void finish(ivec2 pixel, uint pixelIndex, Surface s, vec3 wo, SpecularLobes lobes,
+            vec3 reflected, float variance) {
+    Rng rng = makeRng(pixelIndex, frame.frame.x, frame.frame.y ^ kResolveStream);
+    vec3 u = vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng));
+    vec3 lightVisibility = vec3(GLINT_LOAD_CLAMPED(shadows, pixel).xy,
+                                skyVisibility(GLINT_LOAD_CLAMPED(occlusion, pixel)));
+    vec3 result = reflected + specularLightSample(sceneLights, s, wo, lobes, u, lightVisibility);
+    imageStore(reconstructed, pixel, vec4(result, variance));
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (outsideFrame(pixel))
@@ -144,6 +176,19 @@ void main() {
     float radius = clamp(footprint, 1.0, parameters.disk.x);
 
     SpecularLobes lobes = specularLobes(s.material, woLocal);
+    vec4 sharpRay;
+    vec4 sharpColour;
+    if (parameters.counts.w != 0u && sharpReflector(visibility, parameters.disk.y) &&
+        ownSharpRay(pixel, own, raySize, depth, sharpRay, sharpColour)) {
+        // A sharp reflector at half resolution traced this very pixel's ray: no neighbour's
+        // direction is close enough to reuse.
+        float distance = length(sharpRay.xyz);
+        float footprint = distance * sqrt(sharpRay.w / kPi) / pixelWorld;
+        imageStore(hitDistance, pixel,
+                   vec4(min(distance, kEscapedDistance), footprint, 0.0, 0.0));
+        finish(pixel, pixelIndex, s, wo, lobes, sharpColour.rgb * albedo, 0.0);
+        return;
+    }
     vec3 sum = vec3(0.0);
     float weightSum = 0.0;
     float luminanceSquares = 0.0;
@@ -187,11 +232,5 @@ void main() {
     } else {
         reflected = vec3(0.0);
     }
-    vec3 result = reflected * albedo;
-    Rng rng = makeRng(pixelIndex, frame.frame.x, frame.frame.y ^ kResolveStream);
-    vec3 u = vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng));
-    vec3 lightVisibility = vec3(GLINT_LOAD_CLAMPED(shadows, pixel).xy,
-                                skyVisibility(GLINT_LOAD_CLAMPED(occlusion, pixel)));
-    result += specularLightSample(sceneLights, s, wo, lobes, u, lightVisibility);
-    imageStore(reconstructed, pixel, vec4(result, variance));
+    finish(pixel, pixelIndex, s, wo, lobes, reflected * albedo, variance);
 }

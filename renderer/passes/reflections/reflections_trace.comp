@@ -43,9 +43,13 @@ void main() {
     ray.direction = direction.xyz;
     ray.tMax = kDistantLight;
     float pdf = direction.w;
-    uint pixelIndex =
-        reflectionPixelIndex(tracedPixel(rayPixel, frame.frame.x, parameters.rays.x));
-    uint sampleIndex = reflectionSampleIndex(layer, parameters.layers.x, parameters.rays.x);
+    // Layers past the rays per ray pixel hold sharp reflectors' own rays (reflection_ray.glsl).
+    bool sharp = layer >= parameters.layers.x;
+    uint pixelIndex = reflectionPixelIndex(
+        sharp ? sharpRayPixel(rayPixel, frame.frame.x, layer)
+              : tracedPixel(rayPixel, frame.frame.x, parameters.rays.x));
+    uint sampleIndex = sharp ? frame.frame.x
+                             : reflectionSampleIndex(layer, parameters.layers.x, parameters.rays.x);
     // The path tracer's estimator from here on, the lights it reaches weighed against the
     // resolve's light sample: the hit's emission and lights, and what its own lobes reflect
     // (a smooth wall seen in the floor shows the sky) for `depth` vertices.

@@ -15,8 +15,10 @@
 #include "shading/material_from_scene.hpp"
 #include "shading/sampling.glsl"
 
+#include <algorithm>
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
+#include <numeric>
 #include <set>
 
 using namespace glint;
@@ -138,7 +140,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "reflections.spatial.radius=2", "reflections.spatial.samples=4",
                       "reflections.gap_fill=0", "reflections.temporal.clip_gamma=0.5",
                       "reflections.temporal=0", "reflections.bilateral=0",
-                      "reflections.bilateral.threshold=0"),
+                      "reflections.bilateral.threshold=0", "reflections.sharp=1"),
     [](const auto& info) { return testNameOf(info.param); });
 
 // A smooth metal sheet on nothing, in front of a large diffuse wall, under a uniform sky: most
@@ -279,6 +281,43 @@ TEST_F(GpuTest, AHalfResolutionMirrorKeepsItsSharpReflections) {
     std::printf("reflection mean %.4f, reference %.4f\n", sum / 8.0, expected);
     EXPECT_GT(sum / 8.0, 0.9 * expected);
     EXPECT_LT(sum / 8.0, 1.05 * expected);
+}
+
+// With reflections.sharp, a mirror's pixels trace their own rays every frame at half
+// resolution and its reflection is what full-resolution rays give, steady from frame to frame;
+// without, at 128x96 the ceiling light's reflection (a few pixels) shows in every other frame
+// and the mean falls to 0.44 of it (measured; with sharp rays 0.95, frames within 1%).
+TEST_F(GpuTest, SharpRaysKeepAHalfResolutionMirrorAsFullResolutionRaysDo) {
+    const scene::Scene scene = cornellWithAMirror();
+    const vk::Extent2D extent{128, 96};
+    auto frameMeans = [&](const std::vector<std::string>& assignments) {
+        Settings settings = defaultSettings();
+        for (const std::string& assignment : assignments)
+            settings.assign(assignment);
+        FrameLoop loop(gpu(), extent, settings, RenderMode::Hybrid, &scene);
+        loop.run({.frames = 8});
+        std::vector<double> means;
+        for (int frame = 0; frame < 8; ++frame) {
+            loop.run({.frames = 1});
+            means.push_back(channelMean(
+                image::componentImage(loop.readHdrImage(), "reflections", "hybrid"), 0));
+        }
+        return means;
+    };
+    auto mean = [](const std::vector<double>& values) {
+        return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+    };
+    const double full = mean(frameMeans({"taa=0", "reflections.half_res=0"}));
+    const std::vector<double> sharp = frameMeans({"taa=0", "reflections.sharp=1"});
+    const double shared = mean(frameMeans({"taa=0"}));
+    const auto [low, high] = std::minmax_element(sharp.begin(), sharp.end());
+    std::printf("reflection mean: full resolution %.4f, sharp rays %.4f (frames %.4f to %.4f), "
+                "shared rays %.4f\n",
+                full, mean(sharp), *low, *high, shared);
+    EXPECT_GT(mean(sharp), 0.9 * full);
+    EXPECT_LT(mean(sharp), 1.05 * full);
+    EXPECT_LT(*high, 1.03 * *low);
+    EXPECT_LT(shared, 0.7 * full) << "the case the sharp rays are for";
 }
 
 TEST_F(GpuTest, ReflectionsOffLeaveTheSpecularLobeToTheLightingPass) {
