@@ -77,6 +77,8 @@ struct TemporalParameters {
     float alpha;
     float gamma;
     std::uint32_t historyValid;
+    float distanceReset;
+    std::int32_t stride;
 };
 
 struct CompositeParameters {
@@ -135,6 +137,7 @@ public:
         , temporal_(settings.getBool("reflections.temporal"))
         , alpha_(settings.getFloat("reflections.temporal.alpha"))
         , clipGamma_(settings.getFloat("reflections.temporal.clip_gamma"))
+        , distanceReset_(settings.getFloat("reflections.temporal.distance_reset"))
         , bilateralRadius_(settings.getBool("reflections.bilateral")
                                ? settings.getFloat("reflections.bilateral.radius")
                                : 0.0f)
@@ -218,8 +221,10 @@ public:
             // Off: history is never valid, so the stage passes the reconstruction through.
             auto scope = context.subScope("temporal");
             const bool valid = temporal_ && context.historyValid(kAccumulated);
-            temporalStage_.dispatch(
-                context, TemporalParameters{alpha_, clipGamma_, valid ? 1u : 0u}, extent);
+            temporalStage_.dispatch(context,
+                                    TemporalParameters{alpha_, clipGamma_, valid ? 1u : 0u,
+                                                       distanceReset_, std::int32_t(stride_)},
+                                    extent);
         }
         {
             auto scope = context.subScope("bilateral");
@@ -250,6 +255,7 @@ private:
     bool temporal_;
     float alpha_;
     float clipGamma_;
+    float distanceReset_;
     float bilateralRadius_, bilateralThreshold_;
     std::unique_ptr<gpu::Texture> blueNoise_;
     std::unique_ptr<gpu::Texture> splitSumTable_;
@@ -285,10 +291,12 @@ PassRegistration registration() {
                   target(kReconstructed, false,
                          "spatially reconstructed reflections, relative variance (.w)"),
                   target(kHitDistance, false,
-                         "mean reflected hit distance (.x), lobe footprint in pixels (.y)"),
+                         "mean reflected hit distance (.x), lobe footprint in pixels (.y), the own "
+                         "ray's distance where the pixel traced its quad's (.z)"),
                   target(kAccumulated, true, "temporally accumulated reflections, frames (.w)"),
                   target(kVariance, true,
-                         "relative variance smoothed over time (.x), of the accumulated mean (.y)"),
+                         "relative variance smoothed over time (.x), of the accumulated mean (.y); "
+                         "the distance of the pixel's own last ray (.w)"),
                   target(kResult, false, "the reflection component added to the colour")},
              .reads = {required("gbuffer.visibility"), required(kNormalDepth),
                        required(kNormalDepth + kPreviousSuffix), required("gbuffer.motion"),
@@ -336,6 +344,9 @@ PassRegistration registration() {
              {"reflections.temporal.clip_gamma", SettingType::Float, 4.0, 0.25, 8.0,
               "half-width of the history's clip box, in standard deviations of the neighbourhood "
               "(narrower boxes clip the reconstruction's rare bright hits and darken it)"},
+             {"reflections.temporal.distance_reset", SettingType::Float, 0.25, 0.0, 1.0,
+              "relative change of a sharp lobe's hit distance at which its history restarts: "
+              "another object moved into the reflection or out of it (0: never)"},
              {"reflections.bilateral", SettingType::Bool, 1.0, 0.0, 1.0,
               "bilateral cleanup where the variance is high"},
              {"reflections.bilateral.radius", SettingType::Float, 4.0, 1.0, 16.0,

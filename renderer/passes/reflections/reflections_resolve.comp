@@ -12,7 +12,8 @@
 // specular lobe (specularLightSample), its visibility from the shadow and AO signals.
 // Output: reconstructed (reflected radiance, relative variance of the hits' luminance),
 // hitDistance (.x: weighted mean, for parallax reprojection; .y: the lobe's footprint in
-// pixels, which bounds the cleanup's blur).
+// pixels, which bounds the cleanup's blur; .z: where this pixel traced the quad's ray, that
+// ray's distance, else 0).
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -174,6 +175,12 @@ void main() {
     float spread = length(ownRay.xyz) * sqrt(ownRay.w / kPi);
     float footprint = ownRay.w > 0.0 ? spread / pixelWorld : parameters.disk.x;
     float radius = clamp(footprint, 1.0, parameters.disk.x);
+    // The quad's ray left from this very pixel: its distance tells the temporal stage whether
+    // the reflected object changed.
+    float ownDistance = ownRay.w > 0.0 && tracedPixel(own, frame.frame.x, stride) == pixel
+                            ? min(length(ownRay.xyz), kEscapedDistance)
+                            : 0.0;
+    imageStore(hitDistance, pixel, vec4(0.0, footprint, ownDistance, 0.0));
 
     SpecularLobes lobes = specularLobes(s.material, woLocal);
     vec4 sharpRay;
@@ -185,7 +192,7 @@ void main() {
         float distance = length(sharpRay.xyz);
         float footprint = distance * sqrt(sharpRay.w / kPi) / pixelWorld;
         imageStore(hitDistance, pixel,
-                   vec4(min(distance, kEscapedDistance), footprint, 0.0, 0.0));
+                   vec4(min(distance, kEscapedDistance), footprint, ownDistance, 0.0));
         finish(pixel, pixelIndex, s, wo, lobes, sharpColour.rgb * albedo, 0.0);
         return;
     }
@@ -222,7 +229,8 @@ void main() {
         float meanLuminance = luminance(reflected);
         variance = max(luminanceSquares / weightSum - meanLuminance * meanLuminance, 0.0) /
                    (meanLuminance * meanLuminance + 1e-4);
-        imageStore(hitDistance, pixel, vec4(distanceSum / weightSum, footprint, 0.0, 0.0));
+        imageStore(hitDistance, pixel,
+                   vec4(distanceSum / weightSum, footprint, ownDistance, 0.0));
     } else if (ownRay.w > 0.0 && abs(imageLoad(rawColor, own).w - depth) <= 0.05 * depth) {
         // A lobe too narrow to weigh neighbours' directions by (a mirror): the quad's own hit.
         reflected = imageLoad(rawColor, own).rgb;

@@ -9,10 +9,13 @@
 // weight max(alpha, 1 / frames accumulated). The reconstruction's variance is smoothed with
 // hysteresis 0.5 along the same reprojection (.x), and divided by the frames accumulated for
 // the variance of the accumulated mean (.y), which the cleanup reads: a converged reflection
-// is not blurred for the noise of its single frames.
+// is not blurred for the noise of its single frames. Where a sharp lobe's own ray ends far
+// from where its last one did, the reflected object changed, and the quad's history restarts
+// (reflectedObjectChanged).
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "passes/reflections/reconstruction_pattern.glsl"
 #include "passes/reflections/reflections.glsl"
 #include "pipeline/frame_bindings.glsl"
 
@@ -30,9 +33,47 @@ layout(push_constant) uniform Parameters {
     float alpha;
     float gamma;
     uint historyValid;
+    float distanceReset; // relative change of a sharp lobe's hit distance that restarts it (0: off)
+    int stride;          // 2: one ray per 2x2 quad
 } parameters;
 
 #include "passes/common/reprojection.glsl"
+
+// A sharp lobe (footprint at most this many pixels) reflects what its hit distance says.
+const float kSharpFootprint = 2.0;
+
+// Whether another object moved into the reflection of `pixel`'s quad or out of it: its traced
+// pixel's own ray this frame (hitDistance .z, a sharp lobe's, nearly the same direction each
+// time it is traced) ended more than `distanceReset` of the farther distance away from where
+// every last own ray around it ended (variance .w, carried along the surface). Around it: a
+// ray that grazes an edge of the reflection lands on either side of it from one time to the
+// next, and one of its neighbours saw that side last. Each quad traces a pixel every frame, so
+// a change shows the frame it happens.
+bool reflectedObjectChanged(ivec2 pixel, int stride) {
+    if (parameters.distanceReset <= 0.0 || parameters.historyValid == 0u)
+        return false;
+    ivec2 traced = tracedPixel(pixel / stride, frame.frame.x, stride);
+    if (outsideFrame(traced))
+        return false;
+    vec4 hit = imageLoad(hitDistance, traced);
+    if (hit.z <= 0.0 || hit.y > kSharpFootprint)
+        return false;
+    ivec2 centre = ivec2(floor(vec2(traced) + vec2(0.5) + imageLoad(motion, traced).xy));
+    bool known = false;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            ivec2 tap = centre + ivec2(dx, dy);
+            if (any(lessThan(tap, ivec2(0))) || any(greaterThanEqual(tap, frameSize())))
+                continue;
+            float before = imageLoad(previousVariance, tap).w;
+            if (before <= 0.0)
+                continue;
+            if (abs(hit.z - before) <= parameters.distanceReset * max(hit.z, before))
+                return false;
+            known = true;
+        }
+    return known;
+}
 
 // History at `position` from the bilinear taps whose surface faces like this one: the parallax
 // tap lands where the reflected point was seen, on the same reflector but at another depth.
@@ -97,7 +138,8 @@ void main() {
                         reprojectHistory(surfacePosition, surface.xyz, m.z, bySurface);
     bool hitFound = false;
     vec2 hitPosition = surfacePosition;
-    float distance = imageLoad(hitDistance, pixel).x;
+    vec4 hit = imageLoad(hitDistance, pixel);
+    float distance = hit.x;
     if (parameters.historyValid != 0u && distance > 0.0) {
         vec3 position = positionAtDepth(pixel, surface.w);
         vec3 view = normalize(position - vec3(frame.camera.position));
@@ -124,13 +166,25 @@ void main() {
     vec4 result = vec4(current.rgb, 1.0);
     float smoothedVariance = current.w;
     float frames = 1.0;
+    vec4 previousStatistics = vec4(0.0);
+    // The distance of this pixel's own ray: this frame's where it traced, else the last one.
+    float ownDistance = hit.z;
     if (found) {
-        vec3 clipped = clipToBox(previous.rgb, mean, parameters.gamma * deviation);
-        frames = min(previous.w + 1.0, 1.0 / parameters.alpha);
-        result = vec4(mix(clipped, current.rgb, max(parameters.alpha, 1.0 / frames)), frames);
         ivec2 tap = clamp(ivec2(previousPosition), ivec2(0), frameSize() - 1);
-        smoothedVariance = mix(imageLoad(previousVariance, tap).x, current.w, 0.5);
+        previousStatistics = imageLoad(previousVariance, tap);
+        // Per pixel, so carried along the surface, restart or not.
+        if (ownDistance <= 0.0 && surfaceFound)
+            ownDistance = imageLoad(previousVariance,
+                                    clamp(ivec2(surfacePosition), ivec2(0), frameSize() - 1))
+                              .w;
+        if (!reflectedObjectChanged(pixel, parameters.stride)) {
+            vec3 clipped = clipToBox(previous.rgb, mean, parameters.gamma * deviation);
+            frames = min(previous.w + 1.0, 1.0 / parameters.alpha);
+            result = vec4(mix(clipped, current.rgb, max(parameters.alpha, 1.0 / frames)), frames);
+            smoothedVariance = mix(previousStatistics.x, current.w, 0.5);
+        }
     }
     imageStore(accumulated, pixel, result);
-    imageStore(variance, pixel, vec4(smoothedVariance, smoothedVariance / frames, 0.0, 0.0));
+    imageStore(variance, pixel,
+               vec4(smoothedVariance, smoothedVariance / frames, 0.0, ownDistance));
 }

@@ -1,6 +1,7 @@
 // Moving objects: the refitted BVH against Embree on the moved geometry, object motion vectors
 // against the analytic motion of a moving box, the animated frame against the scene posed still
-// at the frame's time, refit against rebuild, the pass's presence, determinism.
+// at the frame's time, refit against rebuild, the pass's presence, determinism; how fast GI,
+// shadows and a mirror's reflection follow a block that jumps.
 #include "../accel/test_geometry.hpp"
 #include "accel/bvh.hpp"
 #include "accel/embree_scene.hpp"
@@ -333,4 +334,56 @@ TEST_F(GpuTest, AMovedBlocksShadowFollowsWithinTwoFrames) {
     const int lag = lagWith("shadows.denoise=1"); // the default clip
     EXPECT_GE(lag, 1);
     EXPECT_LE(lag, 2);
+}
+
+TEST_F(GpuTest, AMirrorRestartsTheReflectionOfAMovedBlockTheFrameItMoves) {
+    // The Cornell box with a mirror floor; its tall block jumps after frame 15. Each frame every
+    // quad's traced pixel compares its own ray's hit distance with that of its last ray; where
+    // it jumped, another object moved into the reflection or out of it and the history
+    // restarts. Error: the reflection component's 8x8-block error against the pipeline's own
+    // settled image of the new pose, GI and TAA off (GI has a lag of its own, tested above).
+    scene::Scene scene = cornellWithAJumpingBlock();
+    const std::uint32_t mirror =
+        scene::addMaterial(scene, scene::metalMaterial("mirror", glm::vec3(0.9f), 0.0f));
+    for (scene::Mesh& mesh : scene.meshes)
+        if (mesh.name == "floor")
+            mesh.material = mirror;
+    const vk::Extent2D extent{64, 48};
+    struct Lag {
+        double settledNoise;        // between two settled frames of the new pose
+        std::vector<double> errors; // frames 1 to 4 after the jump
+    };
+    auto lagWith = [&](const std::string& reset) {
+        const std::vector<std::string> lean = {"taa=0", "gi=0", reset};
+        const scene::Scene after = scene::posedAt(scene, 1.0f);
+        const image::Image settled = renderHybrid(gpu(), after, extent, lean, 40).hdr;
+        Lag lag;
+        lag.settledNoise =
+            blockError(renderHybrid(gpu(), after, extent, lean, 41).hdr, settled, "reflections");
+        Settings settings = defaultSettings();
+        settings.assign("objects.animate=1");
+        for (const std::string& assignment : lean)
+            settings.assign(assignment);
+        FrameLoop loop(gpu(), extent, settings, RenderMode::Hybrid, &scene);
+        loop.run({.frames = 16});
+        for (int frame = 1; frame <= 4; ++frame) {
+            loop.run({.frames = 1});
+            lag.errors.push_back(blockError(loop.readHdrImage(), settled, "reflections"));
+            std::printf("%s, frame %d after the jump: %.3f\n", reset.c_str(), frame,
+                        lag.errors.back());
+        }
+        return lag;
+    };
+    const Lag kept = lagWith("reflections.temporal.distance_reset=0");
+    const Lag restarted = lagWith("reflections.temporal.distance_reset=0.25");
+    // Without the restart the old reflection fades over the history's ten-odd frames (0.44 at
+    // frame 4); with it, by frame 4 the error is within one memoryless frame's noise (0.24, two
+    // settled frames with reflections.temporal.alpha=1).
+    EXPECT_GT(kept.errors[3], 0.35) << "the jump must show for the lag to mean anything";
+    EXPECT_LT(restarted.errors[3], 0.24);
+    for (int frame = 2; frame <= 4; ++frame) {
+        EXPECT_LT(restarted.errors[frame - 1], 0.5 * kept.errors[frame - 1]) << "frame " << frame;
+    }
+    // No restarts where nothing moved: settled frames stay as steady as without them.
+    EXPECT_LT(restarted.settledNoise, kept.settledNoise + 0.01);
 }
