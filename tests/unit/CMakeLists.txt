@@ -5,7 +5,8 @@ add_executable(unit_tests
   atomic_file_test.cpp
   image_io_test.cpp
   shading_color_test.cpp
-  timings_report_test.cpp)
+  timings_report_test.cpp
+  ray_rate_pattern_test.cpp)
 target_link_libraries(unit_tests PRIVATE glint_pipeline glint_gpu glint_image GTest::gtest_main
                       glint_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_MODE PRE_TEST)

@@ -1,6 +1,7 @@
 #include "passes/ao/ao_pass.hpp"
 
 #include "passes/ao/ao_trace.comp.h"
+#include "passes/common/rated_trace.hpp"
 #include "passes/common/ray_rate.hpp"
 #include "passes/denoise/signal_denoiser.hpp"
 
@@ -25,6 +26,7 @@ public:
         , trace_(gpu, passes_ao_ao_trace_comp, {"gbuffer.visibility", kRaw, "gbuffer.normal_depth"},
                  {.pushConstantBytes = sizeof(TraceParameters),
                   .specialization = {settings.getChoice("ao.mode") == "ssao" ? 1u : 0u}})
+        , fill_(gpu, kRaw, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f), rate_.second)
         , denoiser_(gpu, settings, "ao", kRaw, kVisibility, rate_.second) {}
 
     void record(PassContext& context) override {
@@ -33,7 +35,8 @@ public:
             trace_.dispatch(context,
                             TraceParameters{glm::uvec4(rate_.first, rate_.second, 0, 0),
                                             glm::vec4(radius_, 0.0f, 0.0f, 0.0f)},
-                            context.resources.extent);
+                            tracedDispatchExtent(context.resources.extent, rate_.second));
+            fill_.record(context);
         }
         denoiser_.record(context);
     }
@@ -42,6 +45,7 @@ private:
     std::pair<std::uint32_t, std::uint32_t> rate_;
     float radius_;
     ComputeStage trace_;
+    RateFill fill_;
     SignalDenoiser denoiser_;
 };
 

@@ -5,6 +5,7 @@
 #define GLINT_PASSES_GBUFFER_GLSL
 
 #include "pipeline/frame_bindings.glsl"
+#include "passes/common/ray_rate_pattern.glsl"
 #include "shading/surface.glsl"
 
 bool gbufferIsSky(uvec4 visibility) { return visibility.x == 0u; }
@@ -17,15 +18,14 @@ Surface gbufferSurface(uvec4 visibility, ivec2 pixel) {
                              vec2(uintBitsToFloat(visibility.y), uintBitsToFloat(visibility.z)));
 }
 
-// Pixel `pixel` traces a ray this frame when it takes part in the rate's pattern: `period`
-// 1, 2, 4, 8 or 16 pixels share one ray, chosen by a 4x4 ordered-dither (Bayer) matrix whose
-// values modulo the period rotate through the frames, so each pixel is traced every `period`
-// frames and, within each frame, the traced pixels are spread evenly.
-bool tracedThisFrame(ivec2 pixel, uint period) {
-    const uint bayer[16] = uint[16](0u, 8u, 2u, 10u, 12u, 4u, 14u, 6u, 3u, 11u, 1u, 9u, 15u, 7u,
-                                    13u, 5u);
-    uint rank = bayer[(pixel.y & 3) * 4 + (pixel.x & 3)];
-    return rank % period == frame.frame.x % period;
+// This invocation's pixel in a dispatch (8x8 groups, numbered row by row; rated_trace.hpp) over
+// the pixels that trace this frame at `period` pixels per ray (ray_rate_pattern.glsl). False where
+// the invocation has none.
+bool tracedPixelOfThisInvocation(uint period, out ivec2 pixel) {
+    uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+    uint index = group * 64u + gl_LocalInvocationIndex;
+    return tracedPixelOfInvocation(index, frame.frame.x, period, rateTiles(frameSize()), pixel) &&
+           !outsideFrame(pixel);
 }
 
 #endif

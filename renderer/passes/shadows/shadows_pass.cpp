@@ -1,5 +1,6 @@
 #include "passes/shadows/shadows_pass.hpp"
 
+#include "passes/common/rated_trace.hpp"
 #include "passes/common/ray_rate.hpp"
 #include "passes/denoise/signal_denoiser.hpp"
 #include "passes/shadows/shadow_map.frag.h"
@@ -98,6 +99,7 @@ public:
                  {.pushConstantBytes = sizeof(TraceParameters),
                   .specialization = {rasterSun_ ? 1u : 0u},
                   .ownImages = 1})
+        , fill_(gpu, kRaw, glm::vec4(1.0f, 1.0f, 0.0f, 1.0f), rate_.second)
         , denoiser_(gpu, settings, "shadows", kRaw, kVisibility, rate_.second)
         , mapDistance_(settings.getFloat("shadows.map_distance")) {
         if (rasterSun_)
@@ -121,7 +123,8 @@ public:
             auto scope = context.subScope("trace");
             trace_.dispatch(context,
                             TraceParameters{glm::uvec4(rate_.first, rate_.second, 0, 0), sun},
-                            resources.extent, {map});
+                            tracedDispatchExtent(resources.extent, rate_.second), {map});
+            fill_.record(context);
         }
         denoiser_.record(context);
     }
@@ -130,6 +133,7 @@ private:
     std::pair<std::uint32_t, std::uint32_t> rate_;
     bool rasterSun_;
     ComputeStage trace_;
+    RateFill fill_;
     SignalDenoiser denoiser_;
     float mapDistance_;
     std::unique_ptr<SunShadowMap> shadowMap_;

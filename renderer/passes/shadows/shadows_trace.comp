@@ -58,16 +58,13 @@ float shadowMapVisibility(Surface s, SceneLights lights) {
 }
 
 void main() {
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (outsideFrame(pixel))
+    // The dispatch covers the pixels that trace this frame; rate_fill.comp the others.
+    ivec2 pixel;
+    if (!tracedPixelOfThisInvocation(parameters.rays.y, pixel))
         return;
     uvec4 visibility = imageLoad(visibilityTarget, pixel);
     if (gbufferIsSky(visibility)) {
         imageStore(raw, pixel, vec4(1.0, 1.0, 0.0, 1.0));
-        return;
-    }
-    if (!tracedThisFrame(pixel, parameters.rays.y)) {
-        imageStore(raw, pixel, vec4(0.0));
         return;
     }
     Surface s = gbufferSurface(visibility, pixel);

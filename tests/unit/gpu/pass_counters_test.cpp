@@ -102,6 +102,26 @@ TEST_F(GpuTest, AoPassTracesItsRaysPerSurfacePixelAndStatisticsCountTheDispatch)
     }
 }
 
+TEST_F(GpuTest, ATraceBelowOneRayPerPixelRunsOnlyForThePixelsThatTrace) {
+    if (!gpu().pipelineStatistics())
+        GTEST_SKIP() << "no pipeline statistics on this device";
+    // On a CPU device an invocation that returns early still costs most of the shader, so the
+    // trace's dispatch holds the traced pixels alone: at 60x36 (15x9 4x4 tiles) 540 at a quarter
+    // ray per pixel, 135 at a sixteenth, in 8x8 groups (fewer than 64 more each). The rest of
+    // the pass (the fill of the untraced pixels, the denoiser) does not change with the rate.
+    const scene::Scene scene = litFloor();
+    const vk::Extent2D extent(60, 36);
+    auto aoInvocations = [&](const char* rpp) {
+        return double(run(gpu(), scene, extent, RenderMode::Hybrid,
+                          {std::string("ao.rpp=") + rpp, "shadows=0", "taa=0"})
+                          .counts.at("ao")
+                          .at("compute_invocations"));
+    };
+    const double quarter = aoInvocations("0.25");
+    const double sixteenth = aoInvocations("0.0625");
+    EXPECT_NEAR(quarter - sixteenth, 540.0 - 135.0, 64.0);
+}
+
 TEST_F(GpuTest, CountsOfARerunAreIdentical) {
     const scene::Scene scene = scene::loadScene("cornell"); // an area light: shadow rays
     const std::vector<std::string> settings = {"shadows.rpp=0.5", "ao.rpp=2"};
