@@ -124,8 +124,12 @@ GLINT_FN Hit traverseBvhOnce(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
     uint stack[kBvhStackSize];
     uint stackSize = 0u;
     uint current = 0u; // the root is always an inner node
-    while (true) {
-        if (!bvhIsLeaf(current)) {
+    bool pending = true; // a node is left to visit
+    while (pending) {
+        // Down through inner nodes until this ray holds a leaf: a vector of rays runs each
+        // loop until all its rays leave it, so the leaf test below runs once the vector's
+        // rays have their leaves, not once per node step of any of them.
+        while (!bvhIsLeaf(current)) {
             hit.nodesVisited++;
             uint base = current * kBvhNodeWords;
             vec4 x0 = (uintBitsToFloat(GLINT_BVH_NODE(base + 0u)) - ray.origin.x) * inverse.x;
@@ -160,30 +164,33 @@ GLINT_FN Hit traverseBvhOnce(GLINT_BVH_PARAMS IN(Ray) ray, bool anyHit) {
                 if (d1 < kMissed)
                     stack[stackSize++] = c1;
                 current = c0;
-                continue;
-            }
-        } else {
-            uint first = bvhLeafFirst(current);
-            uint end = first + bvhLeafCount(current);
-            for (uint reference = first; reference < end; ++reference) {
-                float t;
-                vec2 barycentrics;
-                vec3 p0 = vec3(GLINT_BVH_VERTEX(3u * reference));
-                vec3 p1 = vec3(GLINT_BVH_VERTEX(3u * reference + 1u));
-                vec3 p2 = vec3(GLINT_BVH_VERTEX(3u * reference + 2u));
-                if (intersectTriangle(ray.origin, shear, p0, p1, p2, ray.tMin, hit.t, t,
-                                      barycentrics)) {
-                    hit.t = t;
-                    hit.barycentrics = barycentrics;
-                    hitReference = reference;
-                    if (anyHit)
-                        break;
-                }
-            }
-            if (anyHit && hitReference != kNoHit)
+            } else if (stackSize == 0u) {
+                pending = false;
                 break;
+            } else {
+                current = stack[--stackSize];
+            }
         }
-        if (stackSize == 0u)
+        if (!pending)
+            break;
+        uint first = bvhLeafFirst(current);
+        uint end = first + bvhLeafCount(current);
+        for (uint reference = first; reference < end; ++reference) {
+            float t;
+            vec2 barycentrics;
+            vec3 p0 = vec3(GLINT_BVH_VERTEX(3u * reference));
+            vec3 p1 = vec3(GLINT_BVH_VERTEX(3u * reference + 1u));
+            vec3 p2 = vec3(GLINT_BVH_VERTEX(3u * reference + 2u));
+            if (intersectTriangle(ray.origin, shear, p0, p1, p2, ray.tMin, hit.t, t,
+                                  barycentrics)) {
+                hit.t = t;
+                hit.barycentrics = barycentrics;
+                hitReference = reference;
+                if (anyHit)
+                    break;
+            }
+        }
+        if ((anyHit && hitReference != kNoHit) || stackSize == 0u)
             break;
         current = stack[--stackSize];
     }
