@@ -58,26 +58,23 @@ bool reflectionRayAt(ivec2 pixel, uint sampleIndex, float sampleBias, out Reflec
     return true;
 }
 
-// Ray `layer` of `rpp` of a ray pixel this frame. False where it has none: outside the frame,
-// the sky, or a sample below the surface. `depth` is set whenever the pixel is inside the frame.
-bool reflectionRayOf(ivec2 rayPixel, uint layer, uint rpp, int stride, float sampleBias,
-                     out ReflectionRay r) {
-    return reflectionRayAt(tracedPixel(rayPixel, frame.frame.x, stride),
-                           reflectionSampleIndex(layer, rpp, stride), sampleBias, r);
-}
-
-// Its ray, where its surface is a sharp reflector; the pixel traces every frame, so its count
-// of rays is the frame index.
-bool sharpReflectionRayOf(ivec2 rayPixel, uint turn, float sampleBias, float maxAlpha,
-                          out ReflectionRay r) {
-    ivec2 pixel = sharpRayPixel(rayPixel, frame.frame.x, turn);
-    r.depth = 0.0;
-    if (outsideFrame(pixel))
-        return false;
-    uvec4 visibility = imageLoad(visibilityTarget, pixel);
-    if (gbufferIsSky(visibility) || !sharpReflector(visibility, maxAlpha))
-        return false; // depth 0: nothing of the layer will be read
-    return reflectionRayAt(pixel, frame.frame.x, sampleBias, r);
+// Which pixel's ray layer `layer` of a ray pixel holds this frame, and its sample index: ray
+// `layer` of `rpp` of the quad's traced pixel, or, in layers past `rpp` (reflections.sharp), the
+// ray of the pixel whose turn comes `layer` frames later, where it is a sharp reflector (false
+// where it is not: its layer holds nothing). One choice, so that a vector of invocations draws
+// its rays by one inlined reflectionRayAt whatever its layers.
+bool reflectionRayPixel(ivec2 rayPixel, uint layer, uint rpp, int stride, float maxAlpha,
+                        out ivec2 pixel, out uint sampleIndex) {
+    if (layer < rpp) {
+        pixel = tracedPixel(rayPixel, frame.frame.x, stride);
+        sampleIndex = reflectionSampleIndex(layer, rpp, stride);
+        return true;
+    }
+    // A sharp reflector's pixel traces every frame, so its count of rays is the frame index.
+    pixel = sharpRayPixel(rayPixel, frame.frame.x, layer);
+    sampleIndex = frame.frame.x;
+    return !outsideFrame(pixel) && !gbufferIsSky(imageLoad(visibilityTarget, pixel)) &&
+           sharpReflector(imageLoad(visibilityTarget, pixel), maxAlpha);
 }
 
 #endif

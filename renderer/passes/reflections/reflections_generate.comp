@@ -72,13 +72,13 @@ void main() {
     bool inside = invocation.x < raySize.x && layer < parameters.layers.z &&
                   all(lessThan(stored, imageSize(rawRay)));
     ReflectionRay r;
-    bool hasRay = false;
-    if (inside)
-        hasRay = layer < parameters.layers.x
-                     ? reflectionRayOf(rayPixel, layer, parameters.layers.x, parameters.rays.x,
-                                       parameters.sampling.x, r)
-                     : sharpReflectionRayOf(rayPixel, layer, parameters.sampling.x,
-                                            parameters.sampling.w, r);
+    r.depth = 0.0; // a sharp layer's pixel that is no sharp reflector leaves it unread
+    ivec2 from;
+    uint sampleIndex;
+    bool hasRay = inside &&
+                  reflectionRayPixel(rayPixel, layer, parameters.layers.x, parameters.rays.x,
+                                     parameters.sampling.w, from, sampleIndex) &&
+                  reflectionRayAt(from, sampleIndex, parameters.sampling.x, r);
     bool resolved = false;
     if (hasRay && parameters.rays.w > 0) {
         ivec2 hit;

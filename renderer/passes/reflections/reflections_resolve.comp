@@ -183,24 +183,19 @@ void main() {
     imageStore(hitDistance, pixel, vec4(0.0, footprint, ownDistance, 0.0));
 
     SpecularLobes lobes = specularLobes(s.material, woLocal);
+    // Each branch below only chooses the reflected light; the light sample (finish) is taken
+    // once after them: a CPU device runs every branch of a vector whose pixels disagree.
     vec4 sharpRay;
     vec4 sharpColour;
-    if (parameters.counts.w != 0u && sharpReflector(visibility, parameters.disk.y) &&
-        ownSharpRay(pixel, own, raySize, depth, sharpRay, sharpColour)) {
-        // A sharp reflector at half resolution traced this very pixel's ray: no neighbour's
-        // direction is close enough to reuse.
-        float distance = length(sharpRay.xyz);
-        float footprint = distance * sqrt(sharpRay.w / kPi) / pixelWorld;
-        imageStore(hitDistance, pixel,
-                   vec4(min(distance, kEscapedDistance), footprint, ownDistance, 0.0));
-        finish(pixel, pixelIndex, s, wo, lobes, sharpColour.rgb * albedo, 0.0);
-        return;
-    }
+    bool sharp = parameters.counts.w != 0u && sharpReflector(visibility, parameters.disk.y) &&
+                 ownSharpRay(pixel, own, raySize, depth, sharpRay, sharpColour);
     vec3 sum = vec3(0.0);
     float weightSum = 0.0;
     float luminanceSquares = 0.0;
     float distanceSum = 0.0;
-    uint samples = max(parameters.counts.x, 1u);
+    // A sharp reflector at half resolution that traced this very pixel's ray gathers nothing:
+    // no neighbour's direction is close enough to reuse.
+    uint samples = sharp ? 0u : max(parameters.counts.x, 1u);
     SpiralWalk walk = startSpiral(set, angle);
     TapOrigins origins = tapOrigins(s.position, stride);
     float rayPixelsPerPixel = 1.0 / float(stride); // exact: stride is 1 or 2
@@ -223,7 +218,13 @@ void main() {
     }
     vec3 reflected;
     float variance = 0.0;
-    if (weightSum > 0.0) {
+    if (sharp) {
+        float distance = length(sharpRay.xyz);
+        float footprint = distance * sqrt(sharpRay.w / kPi) / pixelWorld;
+        imageStore(hitDistance, pixel,
+                   vec4(min(distance, kEscapedDistance), footprint, ownDistance, 0.0));
+        reflected = sharpColour.rgb;
+    } else if (weightSum > 0.0) {
         reflected = sum / weightSum;
         // Relative to the mean's square: the cleanup's threshold holds for bright and dark alike.
         float meanLuminance = luminance(reflected);
