@@ -75,6 +75,7 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
         allLambertian_ = allLambertian_ && shading::materialIsLambertian(m);
         hasGlass_ = hasGlass_ || shading::materialIsTransmissive(m);
         hasTranslucent_ = hasTranslucent_ || shading::materialIsTranslucent(m);
+        hasSpecular_ = hasSpecular_ || m.info.y < shading::kNoSpecularLobe;
     }
     // A moving scene's BVH may be rebuilt without spatial splits: at most one node and one
     // reference per triangle.

@@ -98,6 +98,8 @@ public:
     // (materialIsTranslucent).
     bool hasGlass() const { return hasGlass_; }
     bool hasTranslucent() const { return hasTranslucent_; }
+    // Whether any material has a specular lobe (Material.info.y).
+    bool hasSpecular() const { return hasSpecular_; }
 
 private:
     const scene::Scene& scene_;
@@ -107,7 +109,7 @@ private:
     glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
     glm::vec3 detailMin_{0.0f}, detailMax_{0.0f};
     bool allLambertian_ = true;
-    bool hasGlass_ = false, hasTranslucent_ = false;
+    bool hasGlass_ = false, hasTranslucent_ = false, hasSpecular_ = false;
     std::vector<gpu::Buffer> buffers_;
     std::vector<std::optional<gpu::TexelView>> texelViews_; // per buffer, for kTexelBuffers
     gpu::Buffer rayCounters_;

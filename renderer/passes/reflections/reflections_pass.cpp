@@ -119,6 +119,7 @@ class ReflectionsPass : public Pass {
 public:
     ReflectionsPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : targets_(&resources.targets)
+        , present_(resources.scene->hasSpecular())
         , stride_(settings.getBool("reflections.half_res") ? 2 : 1)
         , rpp_(raysPerPixel(settings, stride_))
         , sharpLayers_(stride_ == 2 && rpp_ == 1 && settings.getBool("reflections.sharp"))
@@ -175,6 +176,12 @@ public:
                      {.pushConstantBytes = sizeof(CompositeParameters)}) {}
 
     void record(PassContext& context) override {
+        // A scene without specular lobes reflects nothing: its first frame writes zeros to the
+        // pass's targets (the resolve finds no specular albedo anywhere) and adds them to the
+        // colour; later frames would only do the same again, so they record nothing.
+        if (!present_ && cleared_)
+            return;
+        cleared_ = true;
         const vk::Extent2D extent = context.resources.extent;
         const vk::Extent2D rays = rayExtent(extent, stride_);
         if (ssrSteps_ > 0) {
@@ -239,6 +246,8 @@ public:
 
 private:
     const FrameTargets* targets_;
+    bool present_;         // the scene has specular lobes
+    bool cleared_ = false; // the targets have been written once
     std::uint32_t stride_;
     std::uint32_t rpp_;
     // Sharp reflectors' other quad pixels trace their own rays in the free layers 1 to 3.

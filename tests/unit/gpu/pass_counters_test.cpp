@@ -102,6 +102,19 @@ TEST_F(GpuTest, AoPassTracesItsRaysPerSurfacePixelAndStatisticsCountTheDispatch)
     }
 }
 
+TEST_F(GpuTest, ReflectionsRecordNothingAfterTheFirstFrameOfASceneWithoutSpecularLobes) {
+    if (!gpu().pipelineStatistics())
+        GTEST_SKIP() << "no pipeline statistics on this device";
+    // Every Cornell material is Lambertian: after the first frame has written the pass's zeros,
+    // it would only find no specular albedo and add zeros again. Shiny reflects everywhere.
+    const CountedRun cornell =
+        run(gpu(), scene::loadScene("cornell"), {64, 36}, RenderMode::Hybrid, {});
+    EXPECT_EQ(cornell.counts.at("reflections").at("compute_invocations"), 0u);
+    const CountedRun shiny =
+        run(gpu(), scene::loadScene("shiny"), {64, 36}, RenderMode::Hybrid, {});
+    EXPECT_GT(shiny.counts.at("reflections").at("compute_invocations"), 0u);
+}
+
 TEST_F(GpuTest, ATraceBelowOneRayPerPixelRunsOnlyForThePixelsThatTrace) {
     if (!gpu().pipelineStatistics())
         GTEST_SKIP() << "no pipeline statistics on this device";
