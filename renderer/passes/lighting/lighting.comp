@@ -53,11 +53,14 @@ void main() {
                  (ownTransmission ? kLobeTransmission : 0u);
     radiance += sunLighting(lights, s, wo, lobes) * shadow.x;
     vec3 area = vec3(0.0);
-    for (uint i = 0u; i < parameters.samples.x; ++i)
+    // No samples without emissive triangles: on a CPU device the light sampling and the BSDF
+    // would run, masked, even for a sample areaLighting turns down at once.
+    uint areaSamples = lights.probabilities.z > 0.5 ? parameters.samples.x : 0u;
+    for (uint i = 0u; i < areaSamples; ++i)
         area += areaLighting(lights, s, wo, vec3(nextFloat(rng), nextFloat(rng), nextFloat(rng)),
                              lobes);
-    if (parameters.samples.x > 0u)
-        area /= float(parameters.samples.x);
+    if (areaSamples > 0u)
+        area /= float(areaSamples);
     radiance += (area + punctualLighting(lights, s, wo, lobes)) * shadow.y;
     vec3 sky = vec3(0.0);
     for (uint i = 0u; i < parameters.samples.y; ++i)
