@@ -43,7 +43,13 @@ void main() {
             vec4 other = imageLoad(normalDepth, tap);
             if (value.w <= 0.0 || other.w <= 0.0)
                 continue;
-            float normalWeight = pow(max(dot(surface.xyz, other.xyz), 0.0), 32.0);
+            // cos^32 by five squarings: pow costs a log and an exp per tap.
+            float normalWeight = max(dot(surface.xyz, other.xyz), 0.0);
+            normalWeight *= normalWeight;
+            normalWeight *= normalWeight;
+            normalWeight *= normalWeight;
+            normalWeight *= normalWeight;
+            normalWeight *= normalWeight;
             float depthWeight = exp(-abs(surface.w - other.w) / (0.02 * surface.w + 1e-4));
             float w = kKernel[abs(dx)] * kKernel[abs(dy)] * normalWeight * depthWeight;
             sum += w * value.xyz;
