@@ -9,6 +9,7 @@
 #include "passes/reflections/reflections_temporal.comp.h"
 #include "passes/reflections/reflections_trace.comp.h"
 #include "pipeline/compute_stage.hpp"
+#include "pipeline/gpu_scene.hpp"
 #include "shading/blue_noise/blue_noise_file.hpp"
 #include "shading/material.glsl"
 #include "shading/specular_albedo_table.hpp"
