@@ -12,11 +12,17 @@ vk::raii::ShaderModule createShaderModule(const vk::raii::Device& device,
 
 struct Specialization {
     std::vector<vk::SpecializationMapEntry> entries;
+    std::vector<std::uint32_t> values;
     vk::SpecializationInfo info;
 
-    explicit Specialization(const std::vector<std::uint32_t>& values) {
+    explicit Specialization(const PipelineInterface& interface)
+        : values(interface.specialization) {
         for (std::uint32_t i = 0; i < values.size(); ++i)
             entries.emplace_back(i, i * 4u, 4u);
+        for (const auto& [id, value] : interface.sharedSpecialization) {
+            entries.emplace_back(id, std::uint32_t(values.size() * 4u), 4u);
+            values.push_back(value);
+        }
         info = vk::SpecializationInfo(static_cast<std::uint32_t>(entries.size()), entries.data(),
                                       values.size() * 4u, values.data());
     }
@@ -83,7 +89,7 @@ ComputePipeline::ComputePipeline(Context& context, std::span<const std::uint32_t
     : Pipeline(context, interface, vk::ShaderStageFlagBits::eCompute,
                vk::PipelineBindPoint::eCompute) {
     const vk::raii::ShaderModule module = createShaderModule(context.device(), spirv);
-    const Specialization specialization(interface.specialization);
+    const Specialization specialization(interface);
     const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module,
                                                   "main", specialization.get());
     pipeline_ = vk::raii::Pipeline(context.device(), nullptr,
@@ -104,7 +110,7 @@ GraphicsPipeline::GraphicsPipeline(Context& context, std::span<const std::uint32
                vk::PipelineBindPoint::eGraphics) {
     const vk::raii::ShaderModule vertex = createShaderModule(context.device(), vertexSpirv);
     const vk::raii::ShaderModule fragment = createShaderModule(context.device(), fragmentSpirv);
-    const Specialization specialization(interface.specialization);
+    const Specialization specialization(interface);
     const std::array stages = {
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main",
                                           specialization.get()),

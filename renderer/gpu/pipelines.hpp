@@ -7,6 +7,7 @@
 
 #include <deque>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace glint::gpu {
@@ -16,6 +17,9 @@ struct PipelineInterface {
     std::uint32_t pushConstantBytes = 0;
     // Specialisation constant values, constant_id i = specialization[i] (shader permutations).
     std::vector<std::uint32_t> specialization{};
+    // (constant_id, value) of constants that many shaders share, outside 0..specialization's size
+    // (the scene's features, shading/scene_features.glsl).
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> sharedSpecialization{};
 };
 
 // Collects descriptor writes for one push; keeps the info structs alive until `push`.

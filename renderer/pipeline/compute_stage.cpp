@@ -1,5 +1,7 @@
 #include "pipeline/compute_stage.hpp"
 
+#include "pipeline/gpu_scene.hpp"
+
 #include <stdexcept>
 
 namespace glint {
@@ -14,7 +16,8 @@ gpu::PipelineInterface stageInterface(std::size_t targets, const StageOptions& o
     types.insert(types.end(), options.ownBuffers, vk::DescriptorType::eStorageBuffer);
     return {.bindings = types,
             .pushConstantBytes = options.pushConstantBytes,
-            .specialization = options.specialization};
+            .specialization = options.specialization,
+            .sharedSpecialization = sceneSpecialization(options.scene)};
 }
 
 } // namespace

@@ -27,6 +27,9 @@ struct StageOptions {
     std::uint32_t ownImages = 0;
     // Storage buffers the pass owns (a PixelList), bound after the own images.
     std::uint32_t ownBuffers = 0;
+    // The scene whose features (shading/scene_features.glsl) the stage is specialised to; null:
+    // every feature.
+    const GpuScene* scene = nullptr;
 };
 
 class ComputeStage {

@@ -63,6 +63,7 @@ GpuScene::GpuScene(gpu::Context& gpu, const scene::Scene& scene)
     const shading::SceneData data = shading::buildSceneData(scene, triangles);
     triangleCount_ = static_cast<std::uint32_t>(data.triangles.size());
     lights_ = data.lights;
+    features_ = shading::sceneFeatures(data);
     boundsMin_ = glm::vec3(std::numeric_limits<float>::max());
     boundsMax_ = -boundsMin_;
     for (const shading::TriangleData& t : data.triangles)
@@ -120,6 +121,11 @@ std::vector<vk::DescriptorType> GpuScene::bindingTypes() {
     for (std::uint32_t i = 0; i + 1 < kBindingCount; ++i) // the last one: the ray counters
         types[i] = descriptorTypeOf(SceneBuffer(i));
     return types;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> sceneSpecialization(const GpuScene* scene) {
+    return {{shading::kSceneFeaturesConstantId,
+             scene ? scene->features() : shading::kAllSceneFeatures}};
 }
 
 } // namespace glint

@@ -100,6 +100,8 @@ public:
     bool hasTranslucent() const { return hasTranslucent_; }
     // Whether any material has a specular lobe (Material.info.y).
     bool hasSpecular() const { return hasSpecular_; }
+    // The kUses* bits of what its materials use (shading/scene_features.glsl).
+    std::uint32_t features() const { return features_; }
 
 private:
     const scene::Scene& scene_;
@@ -110,10 +112,15 @@ private:
     glm::vec3 detailMin_{0.0f}, detailMax_{0.0f};
     bool allLambertian_ = true;
     bool hasGlass_ = false, hasTranslucent_ = false, hasSpecular_ = false;
+    std::uint32_t features_ = 0;
     std::vector<gpu::Buffer> buffers_;
     std::vector<std::optional<gpu::TexelView>> texelViews_; // per buffer, for kTexelBuffers
     gpu::Buffer rayCounters_;
     std::optional<MovingGeometry> moving_;
 };
+
+// The shared specialisation that fits a pipeline's shaders to the scene's features (every feature
+// without a scene); pipelines that shade the scene's surfaces pass it.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> sceneSpecialization(const GpuScene* scene);
 
 } // namespace glint

@@ -83,7 +83,7 @@ LocalLight sceneLocalLight(uint i) {
 #define GLINT_SURFACE_PRESENT(id, barycentrics, ray)                                               \
     surfacePresent(sceneInstanceFirst[(id).x] + (id).y, barycentrics,                             \
                    rayBlendSample(ray, sceneInstanceFirst[(id).x] + (id).y))
-#define GLINT_SCENE_HAS_ALPHA_MASKS (sceneLights.scene.x != 0.0)
+#define GLINT_SCENE_HAS_ALPHA_MASKS sceneUses(kUsesAlpha)
 #define GLINT_BVH_BINDING GLINT_SCENE_BINDING
 #include "accel/bvh_bindings.glsl"
 

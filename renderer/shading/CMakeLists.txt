@@ -7,7 +7,7 @@
 # passes/reflections/reflections_resolve.comp.
 set(GLINT_SHADING_HEADERS prelude.glsl color.glsl sky.glsl ray.glsl bvh_layout.glsl
     sampling.glsl fresnel.glsl microfacet.glsl dielectric_bsdf.glsl material_layout.glsl
-    material_layers.glsl material.glsl scene_layout.glsl camera.glsl tonemap.glsl)
+    material_layers.glsl material.glsl scene_layout.glsl scene_features.glsl camera.glsl tonemap.glsl)
 
 add_library(glint_shading INTERFACE)
 target_include_directories(glint_shading INTERFACE ${PROJECT_SOURCE_DIR}/renderer)

@@ -9,6 +9,7 @@
 
 #include "shading/ray.glsl"
 #include "shading/sampling.glsl"
+#include "shading/scene_features.glsl"
 #include "shading/texture.glsl"
 
 GLINT_SHADING_BEGIN
@@ -17,12 +18,14 @@ GLINT_SHADING_BEGIN
 // of this ray or pixel for a blended surface.
 GLINT_FN bool surfacePresent(GLINT_SCENE_PARAMS uint worldTriangle, IN(vec2) barycentrics,
                              float blendSample) {
+    if (!sceneUses(kUsesAlpha))
+        return true;
     TriangleData t = GLINT_TRIANGLE(worldTriangle);
     MaterialTextures m = GLINT_MATERIAL_TEXTURES(uint(t.info.x));
     if (m.options.z == 0.0f)
         return true;
     float alpha = m.options.w;
-    if (m.textures.x >= 0)
+    if (sceneUses(kUsesBaseColorTexture) && m.textures.x >= 0)
         alpha *= sampleTexture(GLINT_SCENE_ARGS m.textures.x, triangleTexcoord(t, barycentrics)).w;
     return m.options.z < 0.0f ? blendSample < alpha : alpha >= m.options.z;
 }

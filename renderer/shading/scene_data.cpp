@@ -11,7 +11,7 @@ namespace glint::shading {
 
 static_assert(sizeof(TriangleData) == 160 && sizeof(MaterialTextures) == 48 &&
                   sizeof(TextureInfo) == 16 && sizeof(LocalLight) == 64 &&
-                  sizeof(SceneLights) == 144,
+                  sizeof(SceneLights) == 128,
               "must match the std430 layouts of scene_layout.glsl");
 static_assert(sizeof(TriangleData) == kTriangleDataTexels * 16 &&
                   sizeof(Material) == kMaterialTexels * 16 &&
@@ -199,14 +199,29 @@ SceneData buildSceneData(const scene::Scene& scene, const accel::WorldTriangles&
     const glm::vec4 punctual = data.lights.punctual;
     data.lights = makeLights(scene, data.localLights.size());
     data.lights.punctual = punctual;
-    data.lights.scene.x = std::any_of(scene.materials.begin(), scene.materials.end(),
-                                      [](const scene::Material& m) { return m.seeThrough(); })
-                              ? 1.0f
-                              : 0.0f;
     if (data.localLights.empty()) // keeps the GPU buffer non-empty; never chosen (count 0)
         data.localLights.push_back(
             {glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)});
     return data;
+}
+
+std::uint32_t sceneFeatures(const SceneData& data) {
+    std::uint32_t features = 0;
+    const auto uses = [&](bool used, std::uint32_t feature) {
+        if (used)
+            features |= feature;
+    };
+    for (const MaterialTextures& m : data.materialTextures) {
+        uses(m.textures.x >= 0, kUsesBaseColorTexture);
+        uses(m.textures.y >= 0, kUsesRoughnessTexture);
+        uses(m.textures.z >= 0, kUsesMetalnessTexture);
+        uses(m.textures.w >= 0, kUsesNormalTexture);
+        uses(m.coatAndEmission.x >= 0, kUsesEmissionTexture);
+        uses(m.coatAndEmission.y >= 0, kUsesClearcoatTexture);
+        uses(m.coatAndEmission.z >= 0, kUsesClearcoatRoughnessTexture);
+        uses(m.options.z != 0.0f, kUsesAlpha);
+    }
+    return features;
 }
 
 } // namespace glint::shading

@@ -7,6 +7,7 @@
 
 #include "accel/world_triangles.hpp"
 #include "shading/material.glsl"
+#include "shading/scene_features.glsl"
 #include "shading/scene_layout.glsl"
 
 #include <vector>
@@ -25,5 +26,8 @@ struct SceneData {
 };
 
 SceneData buildSceneData(const scene::Scene& scene, const accel::WorldTriangles& triangles);
+
+// The kUses* bits of what the scene's materials use (scene_features.glsl).
+std::uint32_t sceneFeatures(const SceneData& data);
 
 } // namespace glint::shading

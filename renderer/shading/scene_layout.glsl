@@ -64,7 +64,6 @@ struct SceneLights {
     vec4 skyHorizon;
     vec4 skyGround;
     vec4 punctual; // x: index of the first punctual light among the local lights, y: their count
-    vec4 scene;    // x: 1 if any material has an alpha mask (the traversal's switch)
 };
 
 GLINT_SHADING_END

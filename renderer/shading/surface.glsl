@@ -12,6 +12,7 @@
 #include "shading/material.glsl"
 #include "shading/ray.glsl"
 #include "shading/sampling.glsl"
+#include "shading/scene_features.glsl"
 #include "shading/texture.glsl"
 
 GLINT_SHADING_BEGIN
@@ -48,29 +49,29 @@ GLINT_FN void applyMaterialTextures(GLINT_SCENE_PARAMS IN(MaterialTextures) text
                                     IN(vec2) uv, INOUT(Material) material) {
     uint baseIndex = baseLayerIndex(material);
     MaterialLayer base = layerAt(material, baseIndex);
-    if (textures.textures.x >= 0) {
+    if (sceneUses(kUsesBaseColorTexture) && textures.textures.x >= 0) {
         vec4 colour = sampleTexture(GLINT_SCENE_ARGS textures.textures.x, uv);
         base.color = vec4(vec3(base.color) * vec3(colour), base.color.w);
     }
-    if (textures.textures.z >= 0)
+    if (sceneUses(kUsesMetalnessTexture) && textures.textures.z >= 0)
         base.base.x *= sampleTexture(GLINT_SCENE_ARGS textures.textures.z, uv).z;
     setLayerAt(material, baseIndex, base);
     // A clearcoat (layer 0) has textures of its own instead of the roughness texture.
     uint firstRough = textures.coatAndEmission.w != 0 ? 1u : 0u;
-    if (textures.textures.y >= 0) {
+    if (sceneUses(kUsesRoughnessTexture) && textures.textures.y >= 0) {
         float roughness = sampleTexture(GLINT_SCENE_ARGS textures.textures.y, uv).y;
         // Every layer, so that the indices are constants (layerAt); unused ones are never read.
         for (uint i = 0u; i < kMaxLayers; ++i)
             if (i >= firstRough)
                 material.layers[i].parameters.y *= roughness;
     }
-    if (textures.coatAndEmission.y >= 0)
+    if (sceneUses(kUsesClearcoatTexture) && textures.coatAndEmission.y >= 0)
         material.layers[0].parameters.w *=
             sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.y, uv).x;
-    if (textures.coatAndEmission.z >= 0)
+    if (sceneUses(kUsesClearcoatRoughnessTexture) && textures.coatAndEmission.z >= 0)
         material.layers[0].parameters.y *=
             sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.z, uv).y;
-    if (textures.coatAndEmission.x >= 0) {
+    if (sceneUses(kUsesEmissionTexture) && textures.coatAndEmission.x >= 0) {
         vec4 emission = sampleTexture(GLINT_SCENE_ARGS textures.coatAndEmission.x, uv);
         material.emission = vec4(vec3(material.emission) * vec3(emission), material.emission.w);
     }
@@ -104,7 +105,7 @@ GLINT_FN Surface surfaceOfTriangle(GLINT_SCENE_PARAMS IN(vec3) direction, uint w
     vec4 tangent4 = w * triangle.tangent0 + u * triangle.tangent1 + v * triangle.tangent2;
     bool hasTangents = tangent4.w != 0.0f;
     vec3 tangent = vec3(tangent4);
-    if (hasTangents && textures.textures.w >= 0) {
+    if (sceneUses(kUsesNormalTexture) && hasTangents && textures.textures.w >= 0) {
         tangent = normalize(tangent - normal * dot(normal, tangent));
         vec3 bitangent = cross(normal, tangent) * (tangent4.w < 0.0f ? -1.0f : 1.0f);
         vec3 texel = vec3(sampleTexture(GLINT_SCENE_ARGS textures.textures.w, uv));

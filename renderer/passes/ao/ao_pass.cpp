@@ -20,12 +20,13 @@ struct TraceParameters {
 
 class AoPass : public Pass {
 public:
-    AoPass(gpu::Context& gpu, const Settings& settings)
+    AoPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : rate_(rayRate(settings, "ao.rpp"))
         , radius_(settings.getFloat("ao.radius"))
         , trace_(gpu, passes_ao_ao_trace_comp, {"gbuffer.visibility", kRaw, "gbuffer.normal_depth"},
                  {.pushConstantBytes = sizeof(TraceParameters),
-                  .specialization = {settings.getChoice("ao.mode") == "ssao" ? 1u : 0u}})
+                  .specialization = {settings.getChoice("ao.mode") == "ssao" ? 1u : 0u},
+                  .scene = resources.scene})
         , fill_(gpu, kRaw, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f), rate_.second)
         , denoiser_(gpu, settings, "ao", kRaw, kVisibility, rate_.second) {}
 

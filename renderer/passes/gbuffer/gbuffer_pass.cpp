@@ -18,12 +18,14 @@ class GBufferPass : public Pass {
 public:
     GBufferPass(gpu::Context& gpu, const FrameResources& resources)
         : raster_(gpu, passes_gbuffer_gbuffer_vert, passes_gbuffer_gbuffer_frag,
-                  {.bindings = FrameResources::frameBindingTypes()},
+                  {.bindings = FrameResources::frameBindingTypes(),
+                   .sharedSpecialization = sceneSpecialization(resources.scene)},
                   {.colors = {kVisibilityFormat}, .depth = kDepthFormat},
                   {.depthTest = true, .depthWrite = true})
         , resolve_(
               gpu, passes_gbuffer_gbuffer_resolve_comp,
-              {"gbuffer.visibility", "gbuffer.normal_depth", "gbuffer.geometry", "gbuffer.motion"})
+              {"gbuffer.visibility", "gbuffer.normal_depth", "gbuffer.geometry", "gbuffer.motion"},
+              {.scene = resources.scene})
         , depth_(gpu, resources.extent, kDepthFormat,
                  vk::ImageUsageFlagBits::eDepthStencilAttachment) {}
 

@@ -88,9 +88,13 @@ public:
         , rays_(image(gpu, {raysPerProbe_, probeCount_}))
         , follow_(image(gpu, {3 * raysPerProbe_, probeCount_}))
         , trace_(gpu, passes_gi_gi_trace_comp, {},
-                 {.pushConstantBytes = sizeof(CacheParameters), .ownImages = 4})
+                 {.pushConstantBytes = sizeof(CacheParameters),
+                  .ownImages = 4,
+                  .scene = resources.scene})
         , followStage_(gpu, passes_gi_gi_follow_comp, {},
-                       {.pushConstantBytes = sizeof(CacheParameters), .ownImages = 4})
+                       {.pushConstantBytes = sizeof(CacheParameters),
+                        .ownImages = 4,
+                        .scene = resources.scene})
         , projectIrradiance_(gpu, passes_gi_gi_irradiance_comp, {},
                              {.pushConstantBytes = sizeof(CacheParameters), .ownImages = 3})
         , projectDistance_(gpu, passes_gi_gi_distance_comp, {},
@@ -98,7 +102,8 @@ public:
         , apply_(gpu, passes_gi_gi_apply_comp, {"gbuffer.visibility", kColorTarget, kResult},
                  {.pushConstantBytes = sizeof(CacheParameters),
                   .specialization = {std::uint32_t(settings.getInt("gi.albedo_samples"))},
-                  .ownImages = 2}) {}
+                  .ownImages = 2,
+                  .scene = resources.scene}) {}
 
     void record(PassContext& context) override {
         // The cache is in world space: a camera cut keeps it. It starts anew with the pass,

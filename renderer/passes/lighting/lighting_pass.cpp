@@ -9,13 +9,14 @@ namespace {
 
 class LightingPass : public Pass {
 public:
-    LightingPass(gpu::Context& gpu, const Settings& settings)
+    LightingPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : stage_(gpu, passes_lighting_lighting_comp,
                  {"gbuffer.visibility", "shadows.visibility", "ao.visibility", kColorTarget},
                  {.pushConstantBytes = sizeof(glm::uvec4),
                   .specialization = {settings.getBool("reflections") ? 0u : 1u,
                                      settings.getBool("transparency") ? 0u : 1u,
-                                     settings.getBool("translucency") ? 0u : 1u}})
+                                     settings.getBool("translucency") ? 0u : 1u},
+                  .scene = resources.scene})
         , samples_(static_cast<std::uint32_t>(settings.getInt("lighting.area_samples")),
                    static_cast<std::uint32_t>(settings.getInt("lighting.sky_samples")), 0u, 0u) {}
 

@@ -20,17 +20,19 @@ struct Parameters {
 };
 static_assert(sizeof(Parameters) == 80, "must match the push-constant block");
 
-gpu::PipelineInterface pathTraceInterface() {
+gpu::PipelineInterface pathTraceInterface(const GpuScene* scene) {
     std::vector<vk::DescriptorType> bindings = GpuScene::bindingTypes();
     bindings.push_back(vk::DescriptorType::eStorageBuffer); // accumulation
     bindings.push_back(vk::DescriptorType::eStorageImage);  // HDR output
-    return {.bindings = bindings, .pushConstantBytes = sizeof(Parameters)};
+    return {.bindings = bindings,
+            .pushConstantBytes = sizeof(Parameters),
+            .sharedSpecialization = sceneSpecialization(scene)};
 }
 
 class PathTracePass : public Pass {
 public:
     PathTracePass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
-        : pipeline_(gpu, passes_pathtrace_pathtrace_comp, pathTraceInterface())
+        : pipeline_(gpu, passes_pathtrace_pathtrace_comp, pathTraceInterface(resources.scene))
         , accumulation_(gpu,
                         vk::DeviceSize(resources.extent.width) * resources.extent.height * kStride *
                             sizeof(glm::vec4),

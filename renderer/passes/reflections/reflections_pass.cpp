@@ -159,13 +159,18 @@ public:
                     {.pushConstantBytes = sizeof(RayParameters),
                      .specialization = {kPyramidLevels},
                      .ownImages = 1,
-                     .ownBuffers = 1})
+                     .ownBuffers = 1,
+                     .scene = resources.scene})
         , trace_(gpu, passes_reflections_reflections_trace_comp, {kRawColor, kRawRay},
-                 {.pushConstantBytes = sizeof(RayParameters), .ownBuffers = 1})
+                 {.pushConstantBytes = sizeof(RayParameters),
+                  .ownBuffers = 1,
+                  .scene = resources.scene})
         , resolve_(gpu, passes_reflections_reflections_resolve_comp,
                    {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay, "shadows.visibility",
                     "ao.visibility", kReconstructed, kHitDistance},
-                   {.pushConstantBytes = sizeof(ResolveParameters), .ownImages = 2})
+                   {.pushConstantBytes = sizeof(ResolveParameters),
+                    .ownImages = 2,
+                    .scene = resources.scene})
         , temporalStage_(gpu, passes_reflections_reflections_temporal_comp,
                          {kReconstructed, kHitDistance, kNormalDepth,
                           kNormalDepth + kPreviousSuffix, "gbuffer.motion",

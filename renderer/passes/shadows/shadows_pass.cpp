@@ -59,10 +59,11 @@ SunView sunView(const GpuScene& scene, const CameraView& camera, float distance)
 // The sun's shadow map: depth along the sun direction of the nearest surface, per texel.
 class SunShadowMap {
 public:
-    SunShadowMap(gpu::Context& gpu, std::uint32_t size)
+    SunShadowMap(gpu::Context& gpu, const GpuScene* scene, std::uint32_t size)
         : pipeline_(gpu, passes_shadows_shadow_map_vert, passes_shadows_shadow_map_frag,
                     {.bindings = FrameResources::frameBindingTypes(),
-                     .pushConstantBytes = sizeof(SunView)},
+                     .pushConstantBytes = sizeof(SunView),
+                     .sharedSpecialization = sceneSpecialization(scene)},
                     {.colors = {kMapFormat}, .depth = vk::Format::eD32Sfloat},
                     {.depthTest = true, .depthWrite = true})
         , map_(gpu, {size, size}, kMapFormat,
@@ -92,19 +93,21 @@ const std::string kVisibility = "shadows.visibility";
 
 class ShadowsPass : public Pass {
 public:
-    ShadowsPass(gpu::Context& gpu, const Settings& settings)
+    ShadowsPass(gpu::Context& gpu, const FrameResources& resources, const Settings& settings)
         : rate_(rayRate(settings, "shadows.rpp"))
         , rasterSun_(settings.getChoice("shadows.mode") == "raster")
         , trace_(gpu, passes_shadows_shadows_trace_comp, {"gbuffer.visibility", kRaw},
                  {.pushConstantBytes = sizeof(TraceParameters),
                   .specialization = {rasterSun_ ? 1u : 0u},
-                  .ownImages = 1})
+                  .ownImages = 1,
+                  .scene = resources.scene})
         , fill_(gpu, kRaw, glm::vec4(1.0f, 1.0f, 0.0f, 1.0f), rate_.second)
         , denoiser_(gpu, settings, "shadows", kRaw, kVisibility, rate_.second)
         , mapDistance_(settings.getFloat("shadows.map_distance")) {
         if (rasterSun_)
             shadowMap_ = std::make_unique<SunShadowMap>(
-                gpu, static_cast<std::uint32_t>(settings.getInt("shadows.map_size")));
+                gpu, resources.scene,
+                static_cast<std::uint32_t>(settings.getInt("shadows.map_size")));
         else // the trace shader's map binding still needs an image
             placeholder_ = std::make_unique<gpu::Texture>(gpu, vk::Extent2D(1, 1), kMapFormat,
                                                           vk::ImageUsageFlagBits::eStorage);

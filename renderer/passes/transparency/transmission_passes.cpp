@@ -34,13 +34,15 @@ public:
         , present_(transmitter == Transmitter::Glass ? resources.scene->hasGlass()
                                                      : resources.scene->hasTranslucent())
         , pixels_(gpu, resources.extent)
-        , select_(
-              gpu, passes_transparency_transmission_select_comp,
+        , select_(gpu, passes_transparency_transmission_select_comp,
+                  {"gbuffer.visibility", rawTarget(name)},
+                  {.specialization = {transmitter == Transmitter::Glass ? 1u : 0u},
+                   .ownBuffers = 1,
+                   .scene = resources.scene})
+        , trace_(
+              gpu, passes_transparency_transmission_trace_comp,
               {"gbuffer.visibility", rawTarget(name)},
-              {.specialization = {transmitter == Transmitter::Glass ? 1u : 0u}, .ownBuffers = 1})
-        , trace_(gpu, passes_transparency_transmission_trace_comp,
-                 {"gbuffer.visibility", rawTarget(name)},
-                 {.pushConstantBytes = sizeof(glm::uvec4), .ownBuffers = 1})
+              {.pushConstantBytes = sizeof(glm::uvec4), .ownBuffers = 1, .scene = resources.scene})
         , denoiser_(gpu, settings, name, rawTarget(name), resultTarget(name), 1)
         , composite_(gpu, passes_transparency_transmission_composite_comp,
                      {resultTarget(name), kColorTarget}) {}

@@ -67,6 +67,31 @@ TEST(SurfaceTextures, ClearcoatTexturesScaleTheClearcoatAndTheRoughnessTextureTh
     EXPECT_FLOAT_EQ(plain.material.layers[1].parameters.y, 0.6f * 0.25f);
 }
 
+// The scene's features (the specialisation that lets a GPU pipeline leave out what no material
+// uses) name exactly the texture slots that some material fills, and alpha where one is cut out.
+TEST(SceneFeatures, NameTheTextureSlotsAMaterialFillsAndAlpha) {
+    scene::Scene s = texturedLacquerQuad(true);
+    const auto features = [&] {
+        const reference::RenderScene prepared(s);
+        return shading::sceneFeatures(prepared.data);
+    };
+    EXPECT_EQ(features(), shading::kUsesRoughnessTexture | shading::kUsesEmissionTexture |
+                              shading::kUsesClearcoatTexture |
+                              shading::kUsesClearcoatRoughnessTexture);
+    scene::MaterialTextures& t = s.materials[0].textures;
+    t = {};
+    t.baseColor = t.metalness = t.normal = 0;
+    s.materials[0].alphaCutoff = 0.5f;
+    EXPECT_EQ(features(), shading::kUsesBaseColorTexture | shading::kUsesMetalnessTexture |
+                              shading::kUsesNormalTexture | shading::kUsesAlpha);
+    s.materials[0].textures = {};
+    s.materials[0].alphaCutoff = 0.0f;
+    s.materials[0].alphaBlend = true;
+    EXPECT_EQ(features(), shading::kUsesAlpha) << "a blended material is cut out by its alpha too";
+    s.materials[0].alphaBlend = false;
+    EXPECT_EQ(features(), 0u);
+}
+
 // sampleTexture wraps its bilinear footprint around every edge (a repeating texture), also for
 // coordinates outside [0, 1): a 3 x 2 texture of distinct texels, read directly.
 TEST(TextureSampling, BilinearFootprintWrapsAroundEveryEdge) {
