@@ -52,7 +52,7 @@ GLINT_FN vec3 punctualLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Sur
                                IN(vec3) wo, uint lobes) {
     vec3 sum = vec3(0.0f);
     uint first = uint(lights.punctual.x + 0.5f);
-    uint end = first + uint(lights.punctual.y + 0.5f);
+    uint end = sceneUses(kUsesLocalLights) ? first + uint(lights.punctual.y + 0.5f) : first;
     vec3 woLocal = surfaceToLocal(s, wo);
     for (uint i = first; i < end; ++i) {
         LightSample l = samplePunctualLight(GLINT_LOCAL_LIGHT(i), s.position, 1.0f);
@@ -68,7 +68,7 @@ GLINT_FN vec3 punctualLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Sur
 // drawn from the shared CDF contributes nothing here: punctualLighting adds it).
 GLINT_FN vec3 areaLighting(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo,
                            IN(vec3) u, uint lobes) {
-    if (lights.probabilities.z < 0.5f)
+    if (!sceneUses(kUsesLocalLights) || lights.probabilities.z < 0.5f)
         return vec3(0.0f);
     float share = 1.0f - lights.probabilities.x;
     // Rescaled into the area-light class of sampleLight's first coordinate.

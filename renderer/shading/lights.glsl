@@ -10,6 +10,7 @@
 #define GLINT_SHADING_LIGHTS_GLSL
 
 #include "shading/sampling.glsl"
+#include "shading/scene_features.glsl"
 #include "shading/scene_layout.glsl"
 #include "shading/sky.glsl"
 #include "shading/texture.glsl"
@@ -64,7 +65,7 @@ GLINT_FN float distantLightPdf(IN(SceneLights) lights, IN(vec3) direction) {
 // triangle `emissiveIndex` from `point`.
 GLINT_FN float areaLightPdf(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(vec3) point,
                             IN(vec3) onLight, IN(vec3) lightNormal, float emissiveIndex) {
-    if (emissiveIndex < 0.0f)
+    if (!sceneUses(kUsesLocalLights) || emissiveIndex < 0.0f)
         return 0.0f;
     uint index = uint(emissiveIndex + 0.5f);
     LocalLight light = GLINT_LOCAL_LIGHT(index);
@@ -155,7 +156,7 @@ GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(v
         s.distant = true;
         return s;
     }
-    uint count = uint(lights.probabilities.z + 0.5f);
+    uint count = sceneUses(kUsesLocalLights) ? uint(lights.probabilities.z + 0.5f) : 0u;
     if (count == 0u)
         return s;
     float v = (u.x - lights.probabilities.x) / (1.0f - lights.probabilities.x);

@@ -134,7 +134,7 @@ GLINT_FN BsdfLobes evaluateBaseLobes(IN(MaterialLayer) layer, float iorAbove, IN
                                      IN(vec3) wi) {
     BsdfLobes lobes = noLobes();
     float alpha = layerAlpha(layer);
-    if (layerKind(layer) == kLayerDielectric) {
+    if (isGlassLayer(layer)) {
         float side = wo.z > 0.0f ? 1.0f : -1.0f;
         vec3 f = vec3(dielectricBsdf(mirrorZ(wo, side), mirrorZ(wi, side),
                                      dielectricEta(layer, wo.z), alpha));
@@ -163,7 +163,7 @@ GLINT_FN BsdfLobes evaluateBaseLobes(IN(MaterialLayer) layer, float iorAbove, IN
 
 GLINT_FN float basePdf(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, IN(vec3) wi) {
     float alpha = layerAlpha(layer);
-    if (layerKind(layer) == kLayerDielectric) {
+    if (isGlassLayer(layer)) {
         float side = wo.z > 0.0f ? 1.0f : -1.0f;
         return dielectricBsdfPdf(mirrorZ(wo, side), mirrorZ(wi, side), dielectricEta(layer, wo.z),
                                  alpha);
@@ -180,7 +180,7 @@ GLINT_FN float basePdf(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, IN(
 GLINT_FN vec3 sampleBase(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, float choice,
                          IN(vec2) u) {
     float alpha = layerAlpha(layer);
-    if (layerKind(layer) == kLayerDielectric) {
+    if (isGlassLayer(layer)) {
         float side = wo.z > 0.0f ? 1.0f : -1.0f;
         vec3 wi =
             sampleDielectricBsdf(mirrorZ(wo, side), dielectricEta(layer, wo.z), alpha, choice, u);
@@ -198,13 +198,13 @@ GLINT_FN vec3 sampleBase(IN(MaterialLayer) layer, float iorAbove, IN(vec3) wo, f
 // Estimated reflectance of a base's specular reflection alone from wo (the frame mirrored for
 // opaque bases; glass seen from either side).
 GLINT_FN float baseReflectionMass(IN(MaterialLayer) layer, float iorAbove, float woZ) {
-    if (layerKind(layer) == kLayerDielectric)
+    if (isGlassLayer(layer))
         return fresnelDielectric(abs(woZ), dielectricEta(layer, woZ));
     return opaqueBaseLobeMasses(layer, iorAbove, woZ).z;
 }
 
 GLINT_FN float baseMass(IN(MaterialLayer) layer, float iorAbove, float cosO) {
-    if (layerKind(layer) == kLayerDielectric)
+    if (isGlassLayer(layer))
         return 1.0f;
     vec3 masses = opaqueBaseLobeMasses(layer, iorAbove, cosO);
     return masses.x + masses.y + masses.z;

@@ -5,6 +5,7 @@
 #define GLINT_SHADING_MATERIAL_LAYOUT_GLSL
 
 #include "shading/microfacet.glsl"
+#include "shading/scene_features.glsl"
 
 GLINT_SHADING_BEGIN
 
@@ -70,9 +71,13 @@ GLINT_FN uint layerKind(IN(MaterialLayer) layer) { return uint(layer.parameters.
 
 GLINT_FN float layerAlpha(IN(MaterialLayer) layer) { return ggxAlpha(layer.parameters.y); }
 
-GLINT_FN bool materialIsTransmissive(IN(Material) m) {
-    return layerKind(baseLayer(m)) == kLayerDielectric;
+// Whether a layer is a Dielectric (glass) base: never in a pipeline specialised to a scene
+// without glass, which so leaves glass's code out.
+GLINT_FN bool isGlassLayer(IN(MaterialLayer) layer) {
+    return sceneUses(kUsesGlass) && layerKind(layer) == kLayerDielectric;
 }
+
+GLINT_FN bool materialIsTransmissive(IN(Material) m) { return isGlassLayer(baseLayer(m)); }
 
 // A single Diffuse layer with no metal and no translucency: f is its albedo / pi, all diffuse.
 GLINT_FN bool materialIsLambertian(IN(Material) m) {
@@ -85,7 +90,7 @@ GLINT_FN bool materialIsLambertian(IN(Material) m) {
 // absorption is a volume effect that the tracer applies between surfaces).
 GLINT_FN vec3 interiorTransmittance(IN(Material) m, float distance) {
     MaterialLayer base = baseLayer(m);
-    if (layerKind(base) != kLayerDielectric)
+    if (!isGlassLayer(base))
         return vec3(1.0f);
     return exp(-vec3(base.color) * distance);
 }

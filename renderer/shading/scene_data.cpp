@@ -221,6 +221,9 @@ std::uint32_t sceneFeatures(const SceneData& data) {
         uses(m.coatAndEmission.z >= 0, kUsesClearcoatRoughnessTexture);
         uses(m.options.z != 0.0f, kUsesAlpha);
     }
+    for (const Material& m : data.materials)
+        uses(materialIsTransmissive(m), kUsesGlass);
+    uses(data.lights.probabilities.z > 0.5f, kUsesLocalLights);
     return features;
 }
 

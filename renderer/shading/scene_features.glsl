@@ -11,7 +11,8 @@
 
 GLINT_SHADING_BEGIN
 
-// One bit per MaterialTextures slot, then alpha (a mask or blend on some material).
+// One bit per MaterialTextures slot; alpha (a mask or blend on some material); glass (a
+// Dielectric base); local lights (emissive triangles or punctual lights).
 const uint kUsesBaseColorTexture = 1u;
 const uint kUsesRoughnessTexture = 2u;
 const uint kUsesMetalnessTexture = 4u;
@@ -20,6 +21,8 @@ const uint kUsesEmissionTexture = 16u;
 const uint kUsesClearcoatTexture = 32u;
 const uint kUsesClearcoatRoughnessTexture = 64u;
 const uint kUsesAlpha = 128u;
+const uint kUsesGlass = 256u;
+const uint kUsesLocalLights = 512u;
 const uint kAllSceneFeatures = 0xffffffffu;
 
 const uint kSceneFeaturesConstantId = 64u;

@@ -64,7 +64,7 @@ GLINT_FN vec3 layerSpecularAlbedo(IN(MaterialLayer) layer, bool isBase, float io
         return coatCoverage(layer) *
                splitSumAlbedo(vec3(interfaceFresnel(cosO, iorAbove, layer.parameters.z)), cosO,
                               terms);
-    if (layerKind(layer) == kLayerDielectric)
+    if (isGlassLayer(layer))
         return splitSumAlbedo(vec3(fresnelDielectric(cosO, dielectricEta(layer, cosO))), cosO,
                               terms);
     return specularShare(layer) *

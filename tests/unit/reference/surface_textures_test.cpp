@@ -67,9 +67,10 @@ TEST(SurfaceTextures, ClearcoatTexturesScaleTheClearcoatAndTheRoughnessTextureTh
     EXPECT_FLOAT_EQ(plain.material.layers[1].parameters.y, 0.6f * 0.25f);
 }
 
-// The scene's features (the specialisation that lets a GPU pipeline leave out what no material
-// uses) name exactly the texture slots that some material fills, and alpha where one is cut out.
-TEST(SceneFeatures, NameTheTextureSlotsAMaterialFillsAndAlpha) {
+// The scene's features (the specialisation that lets a GPU pipeline leave out what the scene does
+// not use) name exactly the texture slots that some material fills, alpha where one is cut out,
+// glass and local lights where there are some.
+TEST(SceneFeatures, NameWhatTheSceneUses) {
     scene::Scene s = texturedLacquerQuad(true);
     const auto features = [&] {
         const reference::RenderScene prepared(s);
@@ -77,7 +78,10 @@ TEST(SceneFeatures, NameTheTextureSlotsAMaterialFillsAndAlpha) {
     };
     EXPECT_EQ(features(), shading::kUsesRoughnessTexture | shading::kUsesEmissionTexture |
                               shading::kUsesClearcoatTexture |
-                              shading::kUsesClearcoatRoughnessTexture);
+                              shading::kUsesClearcoatRoughnessTexture |
+                              shading::kUsesLocalLights)
+        << "the emissive quad is a local light";
+    s.materials[0].emission = glm::vec3(0.0f);
     scene::MaterialTextures& t = s.materials[0].textures;
     t = {};
     t.baseColor = t.metalness = t.normal = 0;
@@ -90,6 +94,15 @@ TEST(SceneFeatures, NameTheTextureSlotsAMaterialFillsAndAlpha) {
     EXPECT_EQ(features(), shading::kUsesAlpha) << "a blended material is cut out by its alpha too";
     s.materials[0].alphaBlend = false;
     EXPECT_EQ(features(), 0u);
+    // Glass (a Dielectric base), and the local lights: emissive triangles or punctual lights.
+    s.materials[0].layers.back().kind = scene::LayerKind::Dielectric;
+    EXPECT_EQ(features(), shading::kUsesGlass);
+    s.materials[0].layers.back().kind = scene::LayerKind::Diffuse;
+    s.lights.push_back({});
+    EXPECT_EQ(features(), shading::kUsesLocalLights);
+    s.lights.clear();
+    s.materials[0].emission = glm::vec3(1.0f);
+    EXPECT_EQ(features(), shading::kUsesLocalLights);
 }
 
 // sampleTexture wraps its bilinear footprint around every edge (a repeating texture), also for
