@@ -69,7 +69,9 @@ void run(const RenderOptions& options) {
     hdr.attributes["glint:version"] = buildInfo().version;
     hdr.attributes["glint:commit"] = buildInfo().gitCommit;
     hdr.attributes["glint:device"] = context.info().name;
-    hdr.attributes["glint:frames"] = static_cast<int>(options.warmup + options.frames);
+    // The path tracer's image holds the timed frames alone (FrameLoopOptions::warmupFrames).
+    hdr.attributes["glint:frames"] = static_cast<int>(
+        options.mode == RenderMode::PathTrace ? options.frames : options.warmup + options.frames);
     hdr.attributes["glint:settings"] = settings.toJson().dump();
     hdr.attributes["glint:mode"] =
         std::string(options.mode == RenderMode::Hybrid ? "hybrid" : "pathtrace");
@@ -128,7 +130,9 @@ void registerRenderCommand(CLI::App& app) {
     command->add_option("--frames", options->frames, "timed frames")
         ->check(CLI::Range(1u, 100000u))
         ->capture_default_str();
-    command->add_option("--warmup", options->warmup, "warm-up frames, left out of the summary")
+    command
+        ->add_option("--warmup", options->warmup,
+                     "warm-up frames, left out of the summary (and of the path tracer's image)")
         ->capture_default_str();
     command->add_option("--set", options->settings, "setting key=value (repeatable)");
     command->add_flag("--list-settings", options->listSettings,

@@ -75,7 +75,8 @@ FrameLoop::FrameLoop(gpu::Context& gpu, vk::Extent2D extent, const Settings& set
                                                    vk::BufferUsageFlagBits::eTransferDst,
                                                gpu::MemoryUse::DeviceLocal)}
     , jitter_(mode == RenderMode::Hybrid && settings.getBool("taa"))
-    , animate_(settings.getBool("camera.animate")) {
+    , animate_(settings.getBool("camera.animate"))
+    , accumulates_(mode == RenderMode::PathTrace) {
     if (mode == RenderMode::PathTrace && !scene_)
         throw InputError("the path tracer needs a scene (--scene)");
     if (const std::string& view = settings.getChoice("debug.view");
@@ -189,6 +190,8 @@ RunTimings FrameLoop::run(const FrameLoopOptions& options) {
         const std::uint64_t frame = nextFrame_++;
         const std::uint32_t slot = static_cast<std::uint32_t>(frame % inFlight);
         retire(slot); // waits only for the frame recorded `inFlight` frames ago
+        if (accumulates_ && options.warmupFrames > 0 && i == options.warmupFrames)
+            resources_.targets.invalidateHistory();
         vk::CommandBuffer cmd = *commandBuffers[slot];
         cmd.reset();
         cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));

@@ -14,7 +14,10 @@ namespace glint {
 
 struct FrameLoopOptions {
     std::uint32_t frames = 1;
-    std::uint32_t warmupFrames = 0; // recorded and timed, left out of the summary
+    // Recorded and timed, left out of the summary. The path tracer's accumulation restarts after
+    // them, so that its image holds the timed frames' samples alone and each timed frame costs
+    // what a warm device takes (the first frame on a cold one costs up to half as much again).
+    std::uint32_t warmupFrames = 0;
     std::uint32_t framesInFlight = 2;
 };
 
@@ -67,8 +70,9 @@ private:
     FrameResources resources_;
     std::vector<std::pair<std::string, std::unique_ptr<Pass>>> passes_;
     std::uint64_t nextFrame_ = 0;
-    bool jitter_;  // sub-pixel raster jitter for TAA
-    bool animate_; // the camera follows its path
+    bool jitter_;      // sub-pixel raster jitter for TAA
+    bool animate_;     // the camera follows its path
+    bool accumulates_; // the path tracer: the image accumulates over the frames since the reset
 };
 
 } // namespace glint

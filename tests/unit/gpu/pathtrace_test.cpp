@@ -92,3 +92,19 @@ TEST_P(PathTraceAgreement, GpuPathTracerMatchesTheReferenceByTheWelchTest) {
 INSTANTIATE_TEST_SUITE_P(Scenes, PathTraceAgreement,
                          ::testing::Values("cornell", "glass", "shiny",
                                            GLINT_SOURCE_DIR "/scenes/lamps.json"));
+
+// Warm-up frames warm the device only: the image holds the timed frames' samples, so that a
+// timed frame's image and its (warm) time belong together.
+TEST_F(GpuTest, ThePathTracersImageHoldsTheTimedFramesSamplesAlone) {
+    const scene::Scene scene = scene::loadScene("cornell");
+    Settings settings = defaultSettings();
+    settings.assign("pathtrace.spp_per_frame=4");
+    FrameLoop loop(gpu(), vk::Extent2D(16, 9), settings, RenderMode::PathTrace, &scene);
+    loop.run({.frames = 2, .warmupFrames = 3});
+    const image::Image image = loop.readHdrImage();
+    EXPECT_EQ(image.at(0, 0, *image.findChannel("spp")), 8.0f);
+    // Without warm-up frames the next run goes on accumulating.
+    loop.run({.frames = 1});
+    const image::Image more = loop.readHdrImage();
+    EXPECT_EQ(more.at(0, 0, *more.findChannel("spp")), 12.0f);
+}
