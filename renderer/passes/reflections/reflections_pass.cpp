@@ -169,6 +169,7 @@ public:
                    {"gbuffer.visibility", kNormalDepth, kRawColor, kRawRay, "shadows.visibility",
                     "ao.visibility", kReconstructed, kHitDistance},
                    {.pushConstantBytes = sizeof(ResolveParameters),
+                    .specialization = {sharpLayers_ ? 1u : 0u},
                     .ownImages = 2,
                     .scene = resources.scene})
         , temporalStage_(gpu, passes_reflections_reflections_temporal_comp,
@@ -222,13 +223,12 @@ public:
         }
         {
             auto scope = context.subScope("spatial");
-            resolve_.dispatch(
-                context,
-                ResolveParameters{glm::vec4(radius_, sharpAlpha_, 0.0f, 0.0f),
-                                  glm::uvec4(spatialSamples_, std::uint32_t(stride_),
-                                             gapFill_ ? 1u : 0u, sharpLayers_ ? 1u : 0u),
-                                  glm::uvec4(rpp_, 0u, 0u, 0u)},
-                extent, {blueNoise_.get(), splitSumTable_.get()});
+            resolve_.dispatch(context,
+                              ResolveParameters{glm::vec4(radius_, sharpAlpha_, 0.0f, 0.0f),
+                                                glm::uvec4(spatialSamples_, std::uint32_t(stride_),
+                                                           gapFill_ ? 1u : 0u, 0u),
+                                                glm::uvec4(rpp_, 0u, 0u, 0u)},
+                              extent, {blueNoise_.get(), splitSumTable_.get()});
         }
         {
             // Off: history is never valid, so the stage passes the reconstruction through.

@@ -44,9 +44,13 @@ layout(binding = GLINT_PASS_BINDING + 9, rgba32f) uniform readonly image2D split
 layout(push_constant) uniform Parameters {
     vec4 disk;    // x: radius in pixels, y: sharp lobes' alpha
     uvec4 counts; // x: samples (0: only the hit of the pixel's own quad), y: ray stride (2: half
-                  // resolution), z: gap fill on, w: sharp reflectors trace their own rays
+                  // resolution), z: gap fill on, w: unused
     uvec4 layers; // x: rays per ray pixel (stored as in reflection_ray.glsl)
 } parameters;
+
+// Sharp reflectors trace their own rays (reflections.sharp): a constant, so that without them
+// their branch is left out rather than run masked.
+layout(constant_id = 0) const bool kSharpRays = false;
 
 // The quad's blue-noise value, moved along the golden ratio each frame so the four classes
 // rotate through time as well.
@@ -187,7 +191,7 @@ void main() {
     // once after them: a CPU device runs every branch of a vector whose pixels disagree.
     vec4 sharpRay;
     vec4 sharpColour;
-    bool sharp = parameters.counts.w != 0u && sharpReflector(visibility, parameters.disk.y) &&
+    bool sharp = kSharpRays && sharpReflector(visibility, parameters.disk.y) &&
                  ownSharpRay(pixel, own, raySize, depth, sharpRay, sharpColour);
     vec3 sum = vec3(0.0);
     float weightSum = 0.0;
