@@ -90,7 +90,7 @@ void main() {
     // triangles' share estimated from `count` samples, each punctual light's exactly by one ray
     // (every ray towards a point sees the same).
     float local = 1.0;
-    if (lights.probabilities.z > 0.5) {
+    if (sceneUses(kUsesLocalLights) && lights.probabilities.z > 0.5) {
         float weighted = 0.0;
         float total = 0.0;
         float areaShare = 1.0 - lights.probabilities.x;
