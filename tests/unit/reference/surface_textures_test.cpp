@@ -78,8 +78,7 @@ TEST(SceneFeatures, NameWhatTheSceneUses) {
     };
     EXPECT_EQ(features(), shading::kUsesRoughnessTexture | shading::kUsesEmissionTexture |
                               shading::kUsesClearcoatTexture |
-                              shading::kUsesClearcoatRoughnessTexture |
-                              shading::kUsesLocalLights)
+                              shading::kUsesClearcoatRoughnessTexture | shading::kUsesLocalLights)
         << "the emissive quad is a local light";
     s.materials[0].emission = glm::vec3(0.0f);
     scene::MaterialTextures& t = s.materials[0].textures;
