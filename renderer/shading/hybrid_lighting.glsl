@@ -37,7 +37,7 @@ GLINT_FN vec3 lightingBsdf(IN(Material) m, IN(vec3) woLocal, IN(vec3) wiLocal, u
 
 // The sun as a point-like source of its disc's irradiance, towards `wo`, unshadowed.
 GLINT_FN vec3 sunLighting(IN(SceneLights) lights, IN(Surface) s, IN(vec3) wo, uint lobes) {
-    if (lights.probabilities.x <= 0.0f || lights.probabilities.y <= 0.0f)
+    if (!sceneUses(kUsesSun) || lights.probabilities.x <= 0.0f || lights.probabilities.y <= 0.0f)
         return vec3(0.0f);
     vec3 wi = vec3(lights.sunDirection);
     vec3 wiLocal = surfaceToLocal(s, wi);

@@ -32,13 +32,13 @@ struct LightSample {
 const float kDistantLight = 3.0e38f;
 
 GLINT_FN bool insideSun(IN(SceneLights) lights, IN(vec3) direction) {
-    return lights.probabilities.y > 0.0f &&
+    return sceneUses(kUsesSun) && lights.probabilities.y > 0.0f &&
            dot(direction, vec3(lights.sunDirection)) >= lights.sunDirection.w;
 }
 
 // Radiance of the environment (sky or constant) without the sun disc.
 GLINT_FN vec3 environmentRadiance(IN(SceneLights) lights, IN(vec3) direction) {
-    if (lights.probabilities.w > 0.5f) {
+    if (sceneUses(kUsesGradientSky) && lights.probabilities.w > 0.5f) {
         GradientSky sky =
             GradientSky(vec3(lights.skyZenith), vec3(lights.skyHorizon), vec3(lights.skyGround));
         return gradientSkyRadiance(sky, direction);
@@ -143,7 +143,7 @@ GLINT_FN LightSample sampleLight(GLINT_SCENE_PARAMS IN(SceneLights) lights, IN(v
         // Rescaled, u.x is again uniform within the chosen class.
         float v = u.x / lights.probabilities.x;
         vec3 direction;
-        if (v < lights.probabilities.y) {
+        if (sceneUses(kUsesSun) && v < lights.probabilities.y) {
             direction = sampleSunDirection(lights, vec2(u.y, u.z));
         } else {
             direction = sampleUniformSphere(vec2(u.y, u.z));

@@ -224,6 +224,8 @@ std::uint32_t sceneFeatures(const SceneData& data) {
     for (const Material& m : data.materials)
         uses(materialIsTransmissive(m), kUsesGlass);
     uses(data.lights.probabilities.z > 0.5f, kUsesLocalLights);
+    uses(data.lights.probabilities.y > 0.0f, kUsesSun);
+    uses(data.lights.probabilities.w > 0.5f, kUsesGradientSky);
     return features;
 }
 

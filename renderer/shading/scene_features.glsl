@@ -12,7 +12,8 @@
 GLINT_SHADING_BEGIN
 
 // One bit per MaterialTextures slot; alpha (a mask or blend on some material); glass (a
-// Dielectric base); local lights (emissive triangles or punctual lights).
+// Dielectric base); local lights (emissive triangles or punctual lights); a sun; a gradient sky
+// (else a constant environment).
 const uint kUsesBaseColorTexture = 1u;
 const uint kUsesRoughnessTexture = 2u;
 const uint kUsesMetalnessTexture = 4u;
@@ -23,6 +24,8 @@ const uint kUsesClearcoatRoughnessTexture = 64u;
 const uint kUsesAlpha = 128u;
 const uint kUsesGlass = 256u;
 const uint kUsesLocalLights = 512u;
+const uint kUsesSun = 1024u;
+const uint kUsesGradientSky = 2048u;
 const uint kAllSceneFeatures = 0xffffffffu;
 
 const uint kSceneFeaturesConstantId = 64u;

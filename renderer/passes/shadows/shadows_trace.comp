@@ -73,7 +73,8 @@ void main() {
     uint count = parameters.rays.x;
 
     float sun = 1.0;
-    bool hasSun = lights.probabilities.x > 0.0 && lights.probabilities.y > 0.0;
+    bool hasSun =
+        sceneUses(kUsesSun) && lights.probabilities.x > 0.0 && lights.probabilities.y > 0.0;
     if (hasSun && kRasterSun == 1u) {
         sun = shadowMapVisibility(s, lights);
     } else if (hasSun) {

@@ -69,9 +69,10 @@ TEST(SurfaceTextures, ClearcoatTexturesScaleTheClearcoatAndTheRoughnessTextureTh
 
 // The scene's features (the specialisation that lets a GPU pipeline leave out what the scene does
 // not use) name exactly the texture slots that some material fills, alpha where one is cut out,
-// glass and local lights where there are some.
+// glass, local lights and a sun where there are some, and a gradient sky.
 TEST(SceneFeatures, NameWhatTheSceneUses) {
     scene::Scene s = texturedLacquerQuad(true);
+    s.environment.kind = scene::EnvironmentKind::Constant;
     const auto features = [&] {
         const reference::RenderScene prepared(s);
         return shading::sceneFeatures(prepared.data);
@@ -102,6 +103,13 @@ TEST(SceneFeatures, NameWhatTheSceneUses) {
     s.lights.clear();
     s.materials[0].emission = glm::vec3(1.0f);
     EXPECT_EQ(features(), shading::kUsesLocalLights);
+    s.materials[0].emission = glm::vec3(0.0f);
+    // The distant lights: a sun, and a gradient sky rather than a constant environment.
+    s.sun = scene::Sun{};
+    EXPECT_EQ(features(), shading::kUsesSun);
+    s.sun.reset();
+    s.environment.kind = scene::EnvironmentKind::GradientSky;
+    EXPECT_EQ(features(), shading::kUsesGradientSky);
 }
 
 // sampleTexture wraps its bilinear footprint around every edge (a repeating texture), also for
